@@ -1,0 +1,24 @@
+//! Command-line interface: one subcommand per job, each in its own module.
+
+use clap::{Parser, Subcommand};
+
+/// granshear: simulate and understand sheared granular gases.
+#[derive(Debug, Parser)]
+#[command(version, about)]
+pub struct Cli {
+    /// What to do; without a subcommand, runs the default scene.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {}
+
+/// Runs the chosen subcommand.
+pub fn dispatch(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        None => Err("no default job yet".into()),
+        Some(command) => match command {},
+    }
+}

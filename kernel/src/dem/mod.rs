@@ -1,0 +1,1 @@
+//! The discrete element method for frictional, inelastic discs.

@@ -1,0 +1,42 @@
+//! # granshear-kernel
+//!
+//! The embeddable numerical core of granshear: every piece of physics and every solver, in a
+//! `no_std`, allocation-free crate that runs the same way (bit for bit) on a desktop and on a
+//! Cortex-M. The caller owns all storage; the kernel borrows it and returns typed errors, never
+//! panics on input.
+//!
+//! ## Layers
+//!
+//! - [`scalar`]: the float trait [`Real`] (f64 by default, f32 for small targets) and its math
+//!   backend (libm, or micromath for f32).
+//! - [`rng`]: a seeded, platform-independent random generator for initial states.
+//! - [`dem`]: the discrete element method for frictional, inelastic discs: the contact law
+//!   (thesis ch. 2), the particle storage, cell and neighbour lists, boundaries (bumpy walls with
+//!   their own equation of motion, Lees-Edwards), integrators (Adams-Bashforth-2, velocity
+//!   Verlet) and observables.
+//! - [`theory`]: kinetic theory of the sheared granular gas (thesis ch. 5-7): Jenkins-Richman
+//!   transport coefficients, uniform shear, steady Couette flow, linear stability.
+//! - [`solve`]: small numerical tools the theory needs (root finding, quadrature, ODEs).
+//!
+//! ## Units and conventions
+//!
+//! Dimensionless throughout (SPEC "Units"): particle diameter sigma = 1, particle mass m = 1, the
+//! speed of each wall U/2 = 1, time unit 2 sigma / U. Discs have I = m sigma^2 / 8.
+//! The shear direction is x (periodic), the gradient direction y; the walls sit at
+//! y = -Delta/2 (moving at -U/2) and y = +Delta/2 (moving at +U/2).
+//! The granular temperature is theta = <|c - u|^2>, the mean squared 2D velocity fluctuation
+//! (twice the per-degree-of-freedom temperature), so that P_yy = p(nu) theta and, dilute,
+//! p = nu theta / 2. The rotational temperature is theta_rot = (I/m) <(omega - <omega>)^2>,
+//! the rotational analogue with the same energy scale (E_rot per particle = m theta_rot / 2).
+//! Profiles are binned in y into slabs; slab k spans [y_lo + k h, y_lo + (k+1) h).
+#![no_std]
+#![deny(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod dem;
+pub mod rng;
+pub mod scalar;
+pub mod solve;
+pub mod theory;
+
+pub use scalar::Real;

@@ -1,0 +1,1 @@
+//! A seeded random generator that gives the same numbers on every platform.

@@ -1,0 +1,1 @@
+//! Small numerical tools: root finding, quadrature, ODE integration.

@@ -1,0 +1,1 @@
+//! Shared helpers for granshear's integration tests.
