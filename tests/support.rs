@@ -1,1 +1,36 @@
-//! Shared helpers for granshear's integration tests.
+//! Shared helpers for granshear's integration tests: owned storage for kernel simulations.
+
+use granshear_kernel::dem::{Capacity, Model, Scene};
+
+/// Owned buffers sized for a capacity and model.
+pub struct Storage {
+    /// The real buffer.
+    pub reals: Vec<f64>,
+    /// The index buffer.
+    pub indices: Vec<u32>,
+    /// The capacity they were sized for.
+    pub cap: Capacity,
+}
+
+/// Storage for `scene` with `neighbours` list entries per disc and room for its cells.
+pub fn storage_for<M: Model>(scene: &Scene<f64>, neighbours: usize) -> Storage {
+    let cells = ((scene.width * scene.height) as usize).max(16);
+    let cap = Capacity::new(scene.discs(), neighbours, cells);
+    let size = cap.storage::<M>();
+    Storage {
+        reals: vec![0.0; size.reals],
+        indices: vec![0; size.indices],
+        cap,
+    }
+}
+
+/// A doubly periodic box (Lees-Edwards at zero speed) of side `l` with `n` discs and the
+/// thesis's contact law.
+pub fn periodic_box(l: f64, n: usize) -> Scene<f64> {
+    let mut s = Scene::thesis();
+    s.width = l;
+    s.height = l;
+    s.particles = n;
+    s.boundary = granshear_kernel::dem::Boundary::LeesEdwards { speed: 0.0 };
+    s
+}

@@ -32,7 +32,10 @@
 #![no_std]
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
+// `!(a < b)` is the kernel's idiom for a check that NaN must fail; it is not `a >= b`.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod collision;
 pub mod dem;
 pub mod rng;
 pub mod scalar;

@@ -86,6 +86,7 @@ pub trait Real:
 
     /// `true` unless NaN or infinite.
     #[inline]
+    #[allow(clippy::eq_op)] // x - x is 0 exactly when x is finite, NaN otherwise
     fn is_finite(self) -> bool {
         self - self == Self::ZERO
     }

@@ -1,1 +1,23 @@
 //! The discrete element method for frictional, inelastic discs.
+
+pub mod boundary;
+mod cells;
+pub mod contact;
+pub mod error;
+mod forces;
+pub mod integrate;
+pub mod model;
+mod neighbours;
+pub mod observe;
+pub mod params;
+pub mod scene;
+pub mod sim;
+pub mod storage;
+
+pub use boundary::{Boundary, WallParams};
+pub use error::{InitError, SetupError, StepError};
+pub use model::{Frictional, Model, Smooth};
+pub use params::{ContactLaw, ContactParams, NormalForce};
+pub use scene::{Integrator, Scene};
+pub use sim::{Sim, StepReport};
+pub use storage::{Capacity, CapacityError};

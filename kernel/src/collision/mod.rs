@@ -1,0 +1,3 @@
+//! Restitution coefficients from the contact law (thesis ch. 3).
+
+pub mod normal;

@@ -1,0 +1,215 @@
+//! Observables into caller-provided storage: energies, momentum, binned y-profiles, and the
+//! state hash that golden tests pin.
+//!
+//! Conventions (crate docs): theta = <|c - u|^2> with c the disc velocity and u the slab's mean
+//! velocity (the full 2D fluctuation, twice the per-degree temperature); theta_rot =
+//! (I/m) <(omega - <omega>)^2>. Slab k of `bins` spans y in [-Delta/2 + k h, -Delta/2 + (k+1) h),
+//! h = Delta / bins, and discs are counted by their centres. The area fraction of a slab is
+//! (count) (pi sigma^2 / 4) / (W h) (thesis (4.2) with centre counting).
+//!
+//! Profiles accumulate over snapshots: the fields of an interval are those of all the samples
+//! pooled (each disc-sample weighs the same), so theta includes the slab's velocity fluctuations
+//! within the interval. This is LAMMPS's `ave/chunk norm all`.
+
+use super::model::Model;
+use super::sim::Sim;
+use crate::Real;
+
+/// Kinetic energies of the free discs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Energies<R> {
+    /// sum m v^2 / 2.
+    pub translational: R,
+    /// sum I omega^2 / 2 (zero without rotation).
+    pub rotational: R,
+}
+
+impl<R: Real> Energies<R> {
+    /// Translational plus rotational.
+    pub fn total(&self) -> R {
+        self.translational + self.rotational
+    }
+}
+
+/// The kinetic energies of `sim`'s free discs (thesis fig. 4.3's E).
+pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> Energies<R> {
+    let p = sim.particles();
+    let s = sim.scene();
+    let v2 =
+        p.vx.iter()
+            .zip(p.vy)
+            .fold(R::ZERO, |acc, (&vx, &vy)| acc + vx * vx + vy * vy);
+    let w2 = p.spin.iter().fold(R::ZERO, |acc, &w| acc + w * w);
+    Energies {
+        translational: R::HALF * s.mass * v2,
+        rotational: R::HALF * s.inertia * w2,
+    }
+}
+
+/// Total momentum (p_x, p_y) of the free discs.
+pub fn momentum<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> (R, R) {
+    let p = sim.particles();
+    let m = sim.scene().mass;
+    let px = p.vx.iter().fold(R::ZERO, |a, &v| a + v);
+    let py = p.vy.iter().fold(R::ZERO, |a, &v| a + v);
+    (m * px, m * py)
+}
+
+/// Running sums of a binned y-profile, in caller storage: six slices of equal length (the
+/// number of slabs).
+#[derive(Debug)]
+pub struct ProfileSums<'a, R> {
+    /// Disc-samples per slab.
+    pub count: &'a mut [R],
+    /// Sum of vx.
+    pub vx: &'a mut [R],
+    /// Sum of vy.
+    pub vy: &'a mut [R],
+    /// Sum of vx^2 + vy^2.
+    pub v2: &'a mut [R],
+    /// Sum of omega.
+    pub spin: &'a mut [R],
+    /// Sum of omega^2.
+    pub spin2: &'a mut [R],
+    /// Snapshots accumulated.
+    pub snapshots: u32,
+}
+
+/// One slab's fields.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Slab<R> {
+    /// Slab centre y.
+    pub y: R,
+    /// Area fraction nu.
+    pub nu: R,
+    /// Mean u_x.
+    pub ux: R,
+    /// Mean u_y.
+    pub uy: R,
+    /// theta = <|c - u|^2>.
+    pub theta: R,
+    /// Mean spin.
+    pub omega: R,
+    /// theta_rot = (I/m) <(omega - <omega>)^2>.
+    pub theta_rot: R,
+}
+
+impl<'a, R: Real> ProfileSums<'a, R> {
+    /// Zeroes the sums.
+    pub fn clear(&mut self) {
+        for a in [
+            &mut *self.count,
+            &mut *self.vx,
+            &mut *self.vy,
+            &mut *self.v2,
+            &mut *self.spin,
+            &mut *self.spin2,
+        ] {
+            a.fill(R::ZERO);
+        }
+        self.snapshots = 0;
+    }
+
+    /// The number of slabs (the shortest slice).
+    pub fn bins(&self) -> usize {
+        [
+            self.count.len(),
+            self.vx.len(),
+            self.vy.len(),
+            self.v2.len(),
+            self.spin.len(),
+            self.spin2.len(),
+        ]
+        .into_iter()
+        .min()
+        .unwrap_or(0)
+    }
+
+    /// Adds a snapshot of `sim`. Discs outside [-Delta/2, Delta/2) are not counted.
+    pub fn accumulate<M: Model>(&mut self, sim: &Sim<'_, R, M>) {
+        let bins = self.bins();
+        if bins == 0 {
+            return;
+        }
+        let p = sim.particles();
+        let height = sim.scene().height;
+        let scale = R::from_u32(bins as u32) / height;
+        let y0 = -height * R::HALF;
+        for i in 0..p.x.len() {
+            let k = ((p.y[i] - y0) * scale).floor().to_f64();
+            if !(k >= 0.0 && k < bins as f64) {
+                continue;
+            }
+            let k = k as usize;
+            let (vx, vy) = (p.vx[i], p.vy[i]);
+            self.count[k] += R::ONE;
+            self.vx[k] += vx;
+            self.vy[k] += vy;
+            self.v2[k] += vx * vx + vy * vy;
+            if let Some(&w) = p.spin.get(i) {
+                self.spin[k] += w;
+                self.spin2[k] += w * w;
+            }
+        }
+        self.snapshots += 1;
+    }
+
+    /// The fields of slab `k` (zero where no disc was seen) for a scene of width `width`,
+    /// height `height`, diameter `sigma` and inertia-per-mass `i_over_m`.
+    pub fn slab(&self, k: usize, width: R, height: R, sigma: R, i_over_m: R) -> Slab<R> {
+        let bins = self.bins();
+        let h = height / R::from_u32(bins.max(1) as u32);
+        let y = -height * R::HALF + (R::from_u32(k as u32) + R::HALF) * h;
+        let (Some(&n), true) = (self.count.get(k), k < bins) else {
+            return Slab::default();
+        };
+        let snaps = R::from_u32(self.snapshots.max(1));
+        let nu = n / snaps * R::PI * sigma * sigma / R::from_f64(4.0) / (width * h);
+        if !(n > R::ZERO) {
+            return Slab {
+                y,
+                nu,
+                ..Slab::default()
+            };
+        }
+        let inv = R::ONE / n;
+        let (ux, uy) = (self.vx[k] * inv, self.vy[k] * inv);
+        let omega = self.spin[k] * inv;
+        Slab {
+            y,
+            nu,
+            ux,
+            uy,
+            theta: (self.v2[k] * inv - ux * ux - uy * uy).max(R::ZERO),
+            omega,
+            theta_rot: i_over_m * (self.spin2[k] * inv - omega * omega).max(R::ZERO),
+        }
+    }
+}
+
+/// FNV-1a over the bits of every disc's position, velocity and spin, the walls and the clock:
+/// the golden hash. Equal hashes mean bit-identical states.
+pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> u64 {
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    let mut eat = |x: u64| {
+        for byte in x.to_le_bytes() {
+            h ^= byte as u64;
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    };
+    let p = sim.particles();
+    for a in [p.x, p.y, p.vx, p.vy, p.spin] {
+        for &v in a {
+            eat(v.to_bits_u64());
+        }
+    }
+    let c = sim.clock();
+    for w in &c.walls {
+        eat(w.x.to_bits_u64());
+        eat(w.u.to_bits_u64());
+    }
+    eat(c.seam_offset.to_bits_u64());
+    eat(c.time.to_bits_u64());
+    eat(c.steps);
+    h
+}

@@ -1,0 +1,124 @@
+//! A scene: everything that defines a simulation except its state, checked once.
+
+use super::boundary::{Boundary, WallParams};
+use super::error::SetupError;
+use super::params::{non_negative, positive, ContactLaw, ContactParams};
+use crate::collision::normal::NormalContact;
+use crate::Real;
+
+/// The time integrator (module [`integrate`](super::integrate)).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Integrator {
+    /// Adams-Bashforth-2 velocities, trapezoid positions (thesis (2.39)-(2.40)).
+    #[default]
+    AdamsBashforth2,
+    /// Velocity Verlet with a predicted velocity for the dashpot.
+    VelocityVerlet,
+}
+
+/// A scene's parameters. Defaults follow the thesis (table 4.1, 4.2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Scene<R> {
+    /// The contact law's parameters.
+    pub contact: ContactParams<R>,
+    /// Particle mass m (> 0). Thesis: 1.
+    pub mass: R,
+    /// Particle moment of inertia I (> 0). Thesis: m sigma^2 / 8 (a disc).
+    pub inertia: R,
+    /// Number of free discs N. Thesis: 5000.
+    pub particles: usize,
+    /// Box width W (periodic in x). Thesis: 180.
+    pub width: R,
+    /// Box height Delta (wall to wall, or the Lees-Edwards period). Thesis: 180.
+    pub height: R,
+    /// The y boundary.
+    pub boundary: Boundary<R>,
+    /// The integrator.
+    pub integrator: Integrator,
+    /// Time step dt (> 0, below t_c / 10). The thesis gives none; granshear uses t_c / 50.
+    pub dt: R,
+    /// Neighbour-list skin (> 0): pairs within sigma + skin are listed. 0.4 as in LAMMPS
+    /// granular examples.
+    pub skin: R,
+}
+
+impl<R: Real> Scene<R> {
+    /// The thesis's shear cell (tables 4.1, 4.2): 5000 discs in 180 x 180 between bumpy walls,
+    /// Adams-Bashforth-2, dt = t_c / 50.
+    pub fn thesis() -> Self {
+        let contact = ContactParams::thesis();
+        let t_c = NormalContact::new(contact.k_n, contact.eta_n, R::HALF)
+            .map(|c| c.t_c)
+            .unwrap_or(R::ONE);
+        Self {
+            contact,
+            mass: R::ONE,
+            inertia: R::ONE / R::from_f64(8.0),
+            particles: 5000,
+            width: R::from_f64(180.0),
+            height: R::from_f64(180.0),
+            boundary: Boundary::Walls(WallParams::thesis()),
+            integrator: Integrator::AdamsBashforth2,
+            dt: t_c / R::from_f64(50.0),
+            skin: R::from_f64(0.4),
+        }
+    }
+
+    /// The contact time t_c of two free discs (3.25); for a critically or overdamped law, the
+    /// undamped half period pi sqrt(M / k_n).
+    pub fn contact_time(&self) -> R {
+        let m_red = self.mass * R::HALF;
+        NormalContact::new(self.contact.k_n, self.contact.eta_n, m_red)
+            .map(|c| c.t_c)
+            .unwrap_or_else(|_| R::PI * (m_red / self.contact.k_n).sqrt())
+    }
+
+    /// Wall discs per wall: round(W / sigma) (0 for Lees-Edwards).
+    pub fn wall_discs(&self) -> usize {
+        match self.boundary {
+            Boundary::Walls(_) => {
+                let n = (self.width / self.contact.diameter + R::HALF)
+                    .floor()
+                    .to_f64();
+                if n >= 1.0 {
+                    n.min(1e9) as usize
+                } else {
+                    0
+                }
+            }
+            Boundary::LeesEdwards { .. } => 0,
+        }
+    }
+
+    /// All discs the storage must hold: particles and wall discs.
+    pub fn discs(&self) -> usize {
+        self.particles.saturating_add(2 * self.wall_discs())
+    }
+
+    /// Checks every parameter; returns the validated contact law.
+    pub fn validate(&self) -> Result<ContactLaw<R>, SetupError> {
+        let law = self.contact.validate()?;
+        positive("mass", self.mass)?;
+        positive("inertia", self.inertia)?;
+        positive("width", self.width)?;
+        positive("height", self.height)?;
+        positive("dt", self.dt)?;
+        positive("skin", self.skin)?;
+        match self.boundary {
+            Boundary::Walls(w) => {
+                non_negative("wall speed", w.speed)?;
+                non_negative("wall gamma", w.gamma)?;
+                positive("wall mass ratio", w.mass_ratio)?;
+            }
+            Boundary::LeesEdwards { speed } => {
+                non_negative("Lees-Edwards speed", speed)?;
+            }
+        }
+        if !(self.dt * R::from_f64(10.0) <= self.contact_time()) {
+            return Err(SetupError::StepTooLarge);
+        }
+        Ok(law)
+    }
+}

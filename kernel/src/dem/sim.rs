@@ -1,0 +1,673 @@
+//! The simulation pipeline: one [`Sim::step`] runs, in a fixed order, the neighbour-list check
+//! (and rebuild), the pair loop, the integrator, the walls and the seams.
+//!
+//! Storage order: indices 0..N are the free discs, then the lower wall's discs, then the upper
+//! wall's (walls only). Wall discs are integrated with their wall, never as particles.
+//!
+//! Invariants the hot loops rely on (established by [`Sim::new`] and the rebuild): every
+//! neighbour-list row lies inside the partner array; every partner is a valid disc index; all
+//! per-disc arrays have the same length n (spin arrays empty for non-rotating models).
+
+use core::marker::PhantomData;
+
+use super::boundary::{wrap, Boundary, Images, LeesEdwards, PeriodicX, WallParams, WallState};
+use super::cells::Grid;
+use super::error::{InitError, SetupError, StepError};
+use super::forces::{accumulate, PairArrays};
+use super::integrate;
+use super::model::Model;
+use super::neighbours::{carry_history, ListRef, Search};
+use super::params::ContactLaw;
+use super::scene::{Integrator, Scene};
+use super::storage::{Buffers, Capacity, CapacityError};
+use crate::rng::Rng;
+use crate::Real;
+
+/// The scalar part of the state: clocks, walls, the seam and the neighbour-list bookkeeping.
+/// With the buffers it is the complete state (a checkpoint stores both).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Clock<R> {
+    /// Simulated time.
+    pub time: R,
+    /// Steps taken.
+    pub steps: u64,
+    /// The lower (index 0) and upper (index 1) walls.
+    pub walls: [WallState<R>; 2],
+    /// x offset of the upper Lees-Edwards image, in [0, W).
+    pub seam_offset: R,
+    /// Whether the force arrays hold valid forces of the current state (velocity Verlet) or of
+    /// the previous step (Adams-Bashforth-2).
+    pub forces_valid: bool,
+    /// Bound on the displacement of any disc since the last rebuild.
+    pub displacement: R,
+    /// |seam drift| since the last rebuild.
+    pub seam_drift: R,
+    /// Whether the current and previous force arrays have traded buffers an odd number of
+    /// times (restoring a checkpoint must carve them the same way round).
+    pub forces_swapped: bool,
+    /// Whether a neighbour list is built.
+    pub list_valid: bool,
+    /// Which of the two list buffers is current.
+    pub list: u8,
+    /// Neighbour-list rebuilds so far.
+    pub rebuilds: u64,
+}
+
+/// What a step did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepReport {
+    /// Touching pairs in the step's force computation.
+    pub contacts: u32,
+    /// Whether the neighbour list was rebuilt.
+    pub rebuilt: bool,
+}
+
+/// A simulation of scene `Scene` with model `M` in borrowed storage.
+#[derive(Debug)]
+pub struct Sim<'a, R: Real, M: Model> {
+    scene: Scene<R>,
+    law: ContactLaw<R>,
+    b: Buffers<'a, R>,
+    grid: Grid<R>,
+    per_row: usize,
+    free: usize,
+    n: usize,
+    wall_discs: usize,
+    clock: Clock<R>,
+    model: PhantomData<M>,
+}
+
+/// Read access to the discs (all slices of length N: free particles only).
+#[derive(Clone, Copy, Debug)]
+pub struct ParticleView<'s, R> {
+    /// x in [0, W).
+    pub x: &'s [R],
+    /// y.
+    pub y: &'s [R],
+    /// vx.
+    pub vx: &'s [R],
+    /// vy.
+    pub vy: &'s [R],
+    /// Spin (empty for non-rotating models).
+    pub spin: &'s [R],
+}
+
+impl<'a, R: Real, M: Model> Sim<'a, R, M> {
+    /// Checks the scene against the capacity and carves the caller's buffers (sized by
+    /// [`Capacity::storage`]). The discs start at rest at the origin: place them with
+    /// [`randomize`](Self::randomize) or [`set_particle`](Self::set_particle).
+    pub fn new(
+        scene: &Scene<R>,
+        cap: &Capacity,
+        reals: &'a mut [R],
+        indices: &'a mut [u32],
+    ) -> Result<Self, SetupError> {
+        let law = scene.validate()?;
+        let n = scene.discs();
+        if n > cap.particles || n > u32::MAX as usize {
+            return Err(CapacityError::Particles {
+                needed: n,
+                capacity: cap.particles,
+            }
+            .into());
+        }
+        let cutoff = scene.contact.diameter + scene.skin;
+        let half = scene.height * R::HALF;
+        let grid = match scene.boundary {
+            Boundary::Walls(_) => Grid::new(scene.width, -half, half, cutoff, false, cap.cells)?,
+            Boundary::LeesEdwards { .. } => {
+                if !(cutoff < half) {
+                    return Err(SetupError::BoxTooSmall);
+                }
+                Grid::new(scene.width, -half, half, cutoff, true, cap.cells)?
+            }
+        };
+        let mut b = Buffers::carve::<M>(cap, reals, indices)?;
+        for s in b.row_start.iter_mut() {
+            s.fill(0);
+        }
+        let mut sim = Self {
+            scene: *scene,
+            law,
+            b,
+            grid,
+            per_row: cap.neighbours,
+            free: scene.particles,
+            n,
+            wall_discs: scene.wall_discs(),
+            clock: Clock::default(),
+            model: PhantomData,
+        };
+        sim.reset_state();
+        Ok(sim)
+    }
+
+    fn reset_state(&mut self) {
+        let n = self.n;
+        for a in [
+            &mut self.b.x,
+            &mut self.b.y,
+            &mut self.b.vx,
+            &mut self.b.vy,
+            &mut self.b.fx,
+            &mut self.b.fy,
+            &mut self.b.fx_prev,
+            &mut self.b.fy_prev,
+        ] {
+            a[..n].fill(R::ZERO);
+        }
+        if M::ROTATION {
+            for a in [
+                &mut self.b.spin,
+                &mut self.b.torque,
+                &mut self.b.torque_prev,
+            ] {
+                a[..n].fill(R::ZERO);
+            }
+        }
+        self.clock = Clock::default();
+        self.place_walls();
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &Scene<R> {
+        &self.scene
+    }
+
+    /// The scalar state.
+    pub fn clock(&self) -> &Clock<R> {
+        &self.clock
+    }
+
+    /// The free discs.
+    pub fn particles(&self) -> ParticleView<'_, R> {
+        let f = self.free;
+        ParticleView {
+            x: &self.b.x[..f],
+            y: &self.b.y[..f],
+            vx: &self.b.vx[..f],
+            vy: &self.b.vy[..f],
+            spin: if M::ROTATION { &self.b.spin[..f] } else { &[] },
+        }
+    }
+
+    /// Sets free disc `i` (ignored if i >= N; the spin is ignored by non-rotating models).
+    /// x is wrapped into [0, W). Invalidates the neighbour list and the stored forces.
+    pub fn set_particle(&mut self, i: usize, pos: (R, R), vel: (R, R), spin: R) {
+        if i >= self.free {
+            return;
+        }
+        let lx = self.scene.width;
+        self.b.x[i] = pos.0 - lx * (pos.0 / lx).floor();
+        self.b.y[i] = pos.1;
+        self.b.vx[i] = vel.0;
+        self.b.vy[i] = vel.1;
+        if M::ROTATION {
+            self.b.spin[i] = spin;
+        }
+        self.clock.list_valid = false;
+        self.clock.forces_valid = false;
+    }
+
+    /// The y range a free disc's centre may occupy: inside the walls' reach, or the whole
+    /// Lees-Edwards period.
+    fn free_region(&self) -> (R, R) {
+        let half = self.scene.height * R::HALF;
+        match self.scene.boundary {
+            Boundary::Walls(_) => (
+                -half + self.scene.contact.diameter,
+                half - self.scene.contact.diameter,
+            ),
+            Boundary::LeesEdwards { .. } => (-half, half),
+        }
+    }
+
+    /// Random non-overlapping positions (random sequential addition, up to 10,000 tries per
+    /// disc) and Maxwellian velocities of temperature `theta` = <|c|^2> (each component has
+    /// variance theta / 2 for m = 1; in general theta / (2m)), with the mean velocity removed;
+    /// spins zero; walls at rest; time zero.
+    pub fn randomize(&mut self, rng: &mut Rng, theta: R) -> Result<(), InitError> {
+        if !(theta >= R::ZERO) || !theta.is_finite() {
+            return Err(InitError::BadTemperature);
+        }
+        self.reset_state();
+        let (y_lo, y_hi) = self.free_region();
+        let lx = self.scene.width;
+        let d2 = self.scene.contact.diameter.sq();
+        let images = PeriodicX {
+            lx,
+            half_lx: lx * R::HALF,
+        };
+        let le = self.le_images();
+        const TRIES: u32 = 10_000;
+        for i in 0..self.free {
+            let mut placed = false;
+            for _ in 0..TRIES {
+                let x = rng.uniform::<R>() * lx;
+                let y = y_lo + rng.uniform::<R>() * (y_hi - y_lo);
+                let clear = (0..i).all(|j| {
+                    let (dx, dy) = (x - self.b.x[j], y - self.b.y[j]);
+                    let (dx, dy, _) = match self.scene.boundary {
+                        Boundary::Walls(_) => images.image(dx, dy, R::ZERO),
+                        Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
+                    };
+                    dx * dx + dy * dy >= d2
+                });
+                if clear {
+                    self.b.x[i] = x;
+                    self.b.y[i] = y;
+                    placed = true;
+                    break;
+                }
+            }
+            if !placed {
+                return Err(InitError::CannotPlace {
+                    placed: i,
+                    requested: self.free,
+                });
+            }
+        }
+        let scale = (theta / (R::TWO * self.scene.mass)).sqrt();
+        let f = self.free;
+        for i in 0..f {
+            self.b.vx[i] = scale * rng.normal::<R>();
+            self.b.vy[i] = scale * rng.normal::<R>();
+        }
+        if f > 0 {
+            let inv = R::ONE / R::from_u32(f as u32);
+            let mx = self.b.vx[..f].iter().fold(R::ZERO, |s, &v| s + v) * inv;
+            let my = self.b.vy[..f].iter().fold(R::ZERO, |s, &v| s + v) * inv;
+            for v in self.b.vx[..f].iter_mut() {
+                *v -= mx;
+            }
+            for v in self.b.vy[..f].iter_mut() {
+                *v -= my;
+            }
+        }
+        Ok(())
+    }
+
+    fn le_images(&self) -> LeesEdwards<R> {
+        let speed = match self.scene.boundary {
+            Boundary::LeesEdwards { speed } => speed,
+            Boundary::Walls(_) => R::ZERO,
+        };
+        let (lx, ly) = (self.scene.width, self.scene.height);
+        LeesEdwards {
+            lx,
+            half_lx: lx * R::HALF,
+            inv_lx: R::ONE / lx,
+            ly,
+            half_ly: ly * R::HALF,
+            offset: self.clock.seam_offset,
+            du: R::TWO * speed,
+        }
+    }
+
+    fn periodic_x(&self) -> PeriodicX<R> {
+        PeriodicX {
+            lx: self.scene.width,
+            half_lx: self.scene.width * R::HALF,
+        }
+    }
+
+    fn wall_params(&self) -> Option<WallParams<R>> {
+        match self.scene.boundary {
+            Boundary::Walls(w) => Some(w),
+            Boundary::LeesEdwards { .. } => None,
+        }
+    }
+
+    /// Puts the wall discs where their walls are, with their walls' velocity.
+    fn place_walls(&mut self) {
+        let nw = self.wall_discs;
+        if nw == 0 {
+            return;
+        }
+        let lx = self.scene.width;
+        let spacing = lx / R::from_u32(nw as u32);
+        let half = self.scene.height * R::HALF;
+        for (w, wall) in self.clock.walls.iter().enumerate() {
+            let shift = wall.x - lx * (wall.x / lx).floor();
+            let y = if w == 0 { -half } else { half };
+            let first = self.free + w * nw;
+            for k in 0..nw {
+                let i = first + k;
+                self.b.x[i] = wrap(R::from_u32(k as u32) * spacing + shift, lx);
+                self.b.y[i] = y;
+                self.b.vx[i] = wall.u;
+                self.b.vy[i] = R::ZERO;
+            }
+        }
+    }
+
+    /// The acceleration of wall w (4.1) at its velocity `u` with the force of the last pair loop.
+    fn wall_acceleration(&self, w: usize, u: R) -> R {
+        let Some(p) = self.wall_params() else {
+            return R::ZERO;
+        };
+        let target = if w == 0 { -p.speed } else { p.speed };
+        let mass = p.mass_ratio * self.scene.mass * R::from_u32(self.wall_discs as u32);
+        -p.gamma * (u - target) + self.clock.walls[w].f_ex / mass
+    }
+
+    /// Rebuilds the neighbour list if the skin may have been crossed (or none exists). On
+    /// error the old list stays in force and the state is unchanged.
+    fn ensure_list(&mut self) -> Result<bool, StepError> {
+        let c = &self.clock;
+        // Written so that a NaN displacement forces a rebuild (which then reports it).
+        if c.list_valid && R::TWO * c.displacement + c.seam_drift <= self.scene.skin {
+            return Ok(false);
+        }
+        self.check_discs()?;
+        let n = self.n;
+        let cutoff = self.scene.contact.diameter + self.scene.skin;
+        let (periodic, le) = (self.periodic_x(), self.le_images());
+        let had_list = self.clock.list_valid;
+        let new = 1 - self.clock.list as usize;
+        let b = &mut self.b;
+        self.grid.bin(
+            &b.x[..n],
+            &b.y[..n],
+            &mut b.cell_of[..n],
+            &mut b.cell_items[..n],
+            b.cell_start,
+        );
+        let (new_start, old_start) = split_pair(&mut b.row_start, new);
+        let (new_partner, old_partner) = split_pair(&mut b.partner, new);
+        let (x, y, items, starts) = (&b.x[..n], &b.y[..n], &b.cell_items[..n], &*b.cell_start);
+        let (grid, free, per_row) = (&self.grid, self.free, self.per_row);
+        match self.scene.boundary {
+            Boundary::Walls(_) => Search {
+                grid,
+                images: periodic,
+                seam_offset: R::ZERO,
+                cutoff,
+                free,
+                per_row,
+            }
+            .build(x, y, items, starts, new_start, new_partner),
+            Boundary::LeesEdwards { .. } => Search {
+                grid,
+                images: le,
+                seam_offset: le.offset,
+                cutoff,
+                free,
+                per_row,
+            }
+            .build(x, y, items, starts, new_start, new_partner),
+        }?;
+        if M::ROTATION {
+            let (new_hist, old_hist) = split_pair(&mut b.history, new);
+            if had_list {
+                let old = ListRef {
+                    start: old_start,
+                    partner: old_partner,
+                    history: old_hist,
+                };
+                carry_history(&old, n, new_start, new_partner, new_hist);
+            } else {
+                let pairs = new_start[n] as usize;
+                new_hist[..pairs].fill(R::ZERO);
+            }
+        }
+        self.clock.list = new as u8;
+        self.clock.list_valid = true;
+        self.clock.displacement = R::ZERO;
+        self.clock.seam_drift = R::ZERO;
+        self.clock.rebuilds += 1;
+        Ok(true)
+    }
+
+    /// Every free disc finite and (with walls) between the walls.
+    fn check_discs(&self) -> Result<(), StepError> {
+        let half = self.scene.height * R::HALF;
+        let walls = matches!(self.scene.boundary, Boundary::Walls(_));
+        let f = self.free;
+        let b = &self.b;
+        for (i, (((&x, &y), &vx), &vy)) in b.x[..f]
+            .iter()
+            .zip(&b.y[..f])
+            .zip(&b.vx[..f])
+            .zip(&b.vy[..f])
+            .enumerate()
+        {
+            if !(x.is_finite() && y.is_finite() && vx.is_finite() && vy.is_finite()) {
+                return Err(StepError::NonFinite { particle: i });
+            }
+            if walls && !(y > -half && y < half) {
+                return Err(StepError::Escaped { particle: i });
+            }
+        }
+        Ok(())
+    }
+
+    /// Zeroes the force arrays and runs the pair loop; sets the walls' F_ex.
+    fn compute_forces(&mut self) -> u32 {
+        let n = self.n;
+        self.b.fx[..n].fill(R::ZERO);
+        self.b.fy[..n].fill(R::ZERO);
+        if M::ROTATION {
+            self.b.torque[..n].fill(R::ZERO);
+        }
+        let l = self.clock.list as usize;
+        let (periodic, le) = (self.periodic_x(), self.le_images());
+        let spin_len = if M::ROTATION { n } else { 0 };
+        let pairs = self.b.row_start[l][n] as usize;
+        let arrays = PairArrays {
+            x: &self.b.x[..n],
+            y: &self.b.y[..n],
+            vx: &self.b.vx[..n],
+            vy: &self.b.vy[..n],
+            spin: &self.b.spin[..spin_len],
+            fx: &mut self.b.fx[..n],
+            fy: &mut self.b.fy[..n],
+            torque: &mut self.b.torque[..spin_len],
+            start: &self.b.row_start[l][..=n],
+            partner: &self.b.partner[l][..pairs],
+            history: if M::ROTATION {
+                &mut self.b.history[l][..pairs]
+            } else {
+                &mut []
+            },
+        };
+        let dt = self.scene.dt;
+        let touching = match self.scene.boundary {
+            Boundary::Walls(_) => accumulate::<R, _, M>(&self.law, &periodic, dt, arrays),
+            Boundary::LeesEdwards { .. } => accumulate::<R, _, M>(&self.law, &le, dt, arrays),
+        };
+        let nw = self.wall_discs;
+        for w in 0..2 {
+            let first = self.free + w * nw;
+            self.clock.walls[w].f_ex = self.b.fx[first..first + nw]
+                .iter()
+                .fold(R::ZERO, |s, &f| s + f);
+        }
+        touching
+    }
+
+    /// Advances the state by one step dt with the scene's integrator.
+    pub fn step(&mut self) -> Result<StepReport, StepError> {
+        match self.scene.integrator {
+            Integrator::AdamsBashforth2 => self.step_ab2(),
+            Integrator::VelocityVerlet => self.step_vv(),
+        }
+    }
+
+    /// Runs `steps` steps, stopping at the first error.
+    pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
+        for _ in 0..steps {
+            self.step()?;
+        }
+        Ok(())
+    }
+
+    fn swap_forces(&mut self) {
+        let b = &mut self.b;
+        core::mem::swap(&mut b.fx, &mut b.fx_prev);
+        core::mem::swap(&mut b.fy, &mut b.fy_prev);
+        core::mem::swap(&mut b.torque, &mut b.torque_prev);
+        self.clock.forces_swapped = !self.clock.forces_swapped;
+    }
+
+    /// Thesis scheme (2.39)-(2.40): forces at t, then velocities and positions.
+    fn step_ab2(&mut self) -> Result<StepReport, StepError> {
+        let rebuilt = self.ensure_list()?;
+        let contacts = self.compute_forces();
+        let (f, dt) = (self.free, self.scene.dt);
+        if !self.clock.forces_valid {
+            // First step: no F(t - dt); take F(t), which makes it an Euler step.
+            let b = &mut self.b;
+            b.fx_prev[..f].copy_from_slice(&b.fx[..f]);
+            b.fy_prev[..f].copy_from_slice(&b.fy[..f]);
+            if M::ROTATION {
+                b.torque_prev[..f].copy_from_slice(&b.torque[..f]);
+            }
+            for w in 0..2 {
+                self.clock.walls[w].a_prev = self.wall_acceleration(w, self.clock.walls[w].u);
+            }
+        }
+        let half_dt = dt * R::HALF;
+        let c_m = half_dt / self.scene.mass;
+        let b = &mut self.b;
+        let max_d2 = integrate::ab2_translate(
+            &mut b.x[..f],
+            &mut b.y[..f],
+            &mut b.vx[..f],
+            &mut b.vy[..f],
+            &b.fx[..f],
+            &b.fy[..f],
+            &b.fx_prev[..f],
+            &b.fy_prev[..f],
+            (R::from_f64(3.0) * c_m, c_m, half_dt, self.scene.width),
+        );
+        if M::ROTATION {
+            let c_i = half_dt / self.scene.inertia;
+            integrate::ab2_rotate(
+                &mut b.spin[..f],
+                &b.torque[..f],
+                &b.torque_prev[..f],
+                R::from_f64(3.0) * c_i,
+                c_i,
+            );
+        }
+        let mut wall_move = R::ZERO;
+        for w in 0..2 {
+            let a = self.wall_acceleration(w, self.clock.walls[w].u);
+            let wall = &mut self.clock.walls[w];
+            let u_new = wall.u + half_dt * (R::from_f64(3.0) * a - wall.a_prev);
+            let dx = half_dt * (wall.u + u_new);
+            wall.x += dx;
+            wall.u = u_new;
+            wall.a_prev = a;
+            wall_move = wall_move.max(dx.abs());
+        }
+        self.swap_forces();
+        self.clock.forces_valid = true;
+        self.finish_step(max_d2.sqrt().max(wall_move));
+        Ok(StepReport { contacts, rebuilt })
+    }
+
+    /// Velocity Verlet with the predicted velocity (module [`integrate`]).
+    fn step_vv(&mut self) -> Result<StepReport, StepError> {
+        let mut rebuilt = false;
+        if !self.clock.forces_valid {
+            rebuilt |= self.ensure_list()?;
+            self.compute_forces();
+            self.clock.forces_valid = true;
+        }
+        self.swap_forces();
+        let (f, dt) = (self.free, self.scene.dt);
+        let half_dt = dt * R::HALF;
+        let m = self.scene.mass;
+        let b = &mut self.b;
+        let max_d2 = integrate::vv_drift(
+            &mut b.x[..f],
+            &mut b.y[..f],
+            &mut b.vx[..f],
+            &mut b.vy[..f],
+            &b.fx_prev[..f],
+            &b.fy_prev[..f],
+            (dt, half_dt * dt / m, dt / m, self.scene.width),
+        );
+        if M::ROTATION {
+            integrate::vv_spin_predict(
+                &mut b.spin[..f],
+                &b.torque_prev[..f],
+                dt / self.scene.inertia,
+            );
+        }
+        let mut a_old = [R::ZERO; 2];
+        let mut wall_move = R::ZERO;
+        for (w, a_old) in a_old.iter_mut().enumerate() {
+            *a_old = self.wall_acceleration(w, self.clock.walls[w].u);
+            let wall = &mut self.clock.walls[w];
+            let dx = dt * wall.u + half_dt * dt * *a_old;
+            wall.x += dx;
+            wall.u += dt * *a_old;
+            wall_move = wall_move.max(dx.abs());
+        }
+        self.finish_step(max_d2.sqrt().max(wall_move));
+        rebuilt |= self.ensure_list()?;
+        let contacts = self.compute_forces();
+        let b = &mut self.b;
+        let c = half_dt / m;
+        integrate::vv_correct(&mut b.vx[..f], &b.fx[..f], &b.fx_prev[..f], c);
+        integrate::vv_correct(&mut b.vy[..f], &b.fy[..f], &b.fy_prev[..f], c);
+        if M::ROTATION {
+            let c = half_dt / self.scene.inertia;
+            integrate::vv_correct(&mut b.spin[..f], &b.torque[..f], &b.torque_prev[..f], c);
+        }
+        for (w, a_old) in a_old.iter().enumerate() {
+            let a_new = self.wall_acceleration(w, self.clock.walls[w].u);
+            self.clock.walls[w].u += half_dt * (a_new - *a_old);
+        }
+        self.place_walls();
+        Ok(StepReport { contacts, rebuilt })
+    }
+
+    /// The end of every step's drift: walls placed, the seam advanced (discs crossing it
+    /// wrapped with the image's shift and velocity), the skin bookkeeping and the clock.
+    fn finish_step(&mut self, max_move: R) {
+        self.place_walls();
+        if let Boundary::LeesEdwards { speed } = self.scene.boundary {
+            let (lx, ly) = (self.scene.width, self.scene.height);
+            let du = R::TWO * speed;
+            let step = du * self.scene.dt;
+            self.clock.seam_offset = wrap(self.clock.seam_offset + step, lx);
+            self.clock.seam_drift += step.abs();
+            let (off, half) = (self.clock.seam_offset, ly * R::HALF);
+            let f = self.free;
+            let b = &mut self.b;
+            for ((x, y), vx) in b.x[..f]
+                .iter_mut()
+                .zip(b.y[..f].iter_mut())
+                .zip(b.vx[..f].iter_mut())
+            {
+                if *y >= half {
+                    *y -= ly;
+                    *x = wrap(*x - off, lx);
+                    *vx -= du;
+                } else if *y < -half {
+                    *y += ly;
+                    *x = wrap(*x + off, lx);
+                    *vx += du;
+                }
+            }
+        }
+        self.clock.displacement += max_move;
+        self.clock.time += self.scene.dt;
+        self.clock.steps += 1;
+    }
+}
+
+/// Borrows element `k` of a pair mutably and the other one shared.
+fn split_pair<'s, T>(pair: &'s mut [&mut [T]; 2], k: usize) -> (&'s mut [T], &'s [T]) {
+    let [a, b] = pair;
+    if k == 0 {
+        (a, b)
+    } else {
+        (b, a)
+    }
+}

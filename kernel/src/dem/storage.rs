@@ -1,0 +1,239 @@
+//! Caller-provided storage: capacities, the sizes they need, and carving two flat buffers (one
+//! of reals, one of indices) into the simulation's structure-of-arrays.
+//!
+//! The kernel never allocates. A host sizes the buffers from a [`Capacity`] with
+//! [`Capacity::storage`] (a 5,000-disc shear cell, say) and allocates them; an embedded caller
+//! uses two static arrays (a 64-disc scene). Models without rotation get zero-length spin,
+//! torque and history arrays.
+
+use super::model::Model;
+use crate::Real;
+
+/// Fixed capacities of a simulation. Exceeding any of them is a [`CapacityError`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Capacity {
+    /// Discs, free particles and wall discs together.
+    pub particles: usize,
+    /// Neighbour-list entries per particle: pairs within the cutoff sigma + skin that a
+    /// particle's row can hold. Every contact is such a pair (its tangential history lives in
+    /// the entry), so this bounds a particle's contacts too.
+    pub neighbours: usize,
+    /// Cells of the cell list.
+    pub cells: usize,
+}
+
+/// How many reals and indices a [`Capacity`] needs for a model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StorageSize {
+    /// Length of the real buffer.
+    pub reals: usize,
+    /// Length of the index buffer.
+    pub indices: usize,
+}
+
+/// Per-particle real arrays of every model: x, y, vx, vy, fx, fy and the previous fx, fy.
+const TRANSLATIONAL_ARRAYS: usize = 8;
+/// Per-particle real arrays of rotating models: spin, torque, previous torque.
+const ROTATIONAL_ARRAYS: usize = 3;
+
+impl Capacity {
+    /// A capacity of `particles` discs, `neighbours` list entries per disc and `cells` cells.
+    pub fn new(particles: usize, neighbours: usize, cells: usize) -> Self {
+        Self {
+            particles,
+            neighbours,
+            cells,
+        }
+    }
+
+    /// Neighbour-list entries in all (one list; the rebuild keeps two for the history hand-over).
+    pub fn pairs(&self) -> usize {
+        self.particles.saturating_mul(self.neighbours)
+    }
+
+    /// The buffer sizes this capacity needs for model `M`.
+    pub fn storage<M: Model>(&self) -> StorageSize {
+        let n = self.particles;
+        let rot = if M::ROTATION { 1 } else { 0 };
+        let reals = n * (TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) + rot * 2 * self.pairs();
+        // cell of each particle, cell members, cell starts, two CSR row starts, two pair lists
+        let indices = 2 * n + (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
+        StorageSize { reals, indices }
+    }
+}
+
+/// A capacity was exceeded, or the storage given is too small.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum CapacityError {
+    /// The scene has more discs (particles plus wall discs) than the particle capacity.
+    Particles {
+        /// Discs the scene needs.
+        needed: usize,
+        /// The capacity.
+        capacity: usize,
+    },
+    /// The box needs more cells than the cell capacity.
+    Cells {
+        /// Cells the box needs.
+        needed: usize,
+        /// The capacity.
+        capacity: usize,
+    },
+    /// A particle has more neighbours within the cutoff than its neighbour-list row holds.
+    Neighbours {
+        /// The particle whose row overflowed (storage index).
+        particle: usize,
+        /// Entries per particle.
+        capacity: usize,
+    },
+    /// A buffer handed to the kernel is shorter than [`Capacity::storage`] says.
+    Storage {
+        /// Which buffer: "reals" or "indices".
+        buffer: &'static str,
+        /// Length needed.
+        needed: usize,
+        /// Length given.
+        given: usize,
+    },
+}
+
+impl core::fmt::Display for CapacityError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self {
+            Self::Particles { needed, capacity } => write!(
+                f,
+                "the scene needs {needed} discs (particles and wall discs) but the particle capacity is {capacity}"
+            ),
+            Self::Cells { needed, capacity } => write!(
+                f,
+                "the box needs {needed} cells but the cell capacity is {capacity}"
+            ),
+            Self::Neighbours { particle, capacity } => write!(
+                f,
+                "particle {particle} has more than {capacity} neighbours within the cutoff; raise the neighbour capacity"
+            ),
+            Self::Storage {
+                buffer,
+                needed,
+                given,
+            } => write!(
+                f,
+                "the {buffer} buffer holds {given} elements but the capacity needs {needed}"
+            ),
+        }
+    }
+}
+
+/// The simulation's arrays, carved from the caller's buffers.
+#[derive(Debug)]
+pub struct Buffers<'a, R> {
+    pub(crate) x: &'a mut [R],
+    pub(crate) y: &'a mut [R],
+    pub(crate) vx: &'a mut [R],
+    pub(crate) vy: &'a mut [R],
+    pub(crate) fx: &'a mut [R],
+    pub(crate) fy: &'a mut [R],
+    pub(crate) fx_prev: &'a mut [R],
+    pub(crate) fy_prev: &'a mut [R],
+    pub(crate) spin: &'a mut [R],
+    pub(crate) torque: &'a mut [R],
+    pub(crate) torque_prev: &'a mut [R],
+    pub(crate) history: [&'a mut [R]; 2],
+    pub(crate) cell_of: &'a mut [u32],
+    pub(crate) cell_items: &'a mut [u32],
+    pub(crate) cell_start: &'a mut [u32],
+    pub(crate) row_start: [&'a mut [u32]; 2],
+    pub(crate) partner: [&'a mut [u32]; 2],
+}
+
+fn take<'a, T>(rest: &mut &'a mut [T], n: usize) -> &'a mut [T] {
+    let all = core::mem::take(rest);
+    let n = n.min(all.len());
+    let (head, tail) = all.split_at_mut(n);
+    *rest = tail;
+    head
+}
+
+impl<'a, R: Real> Buffers<'a, R> {
+    /// Splits `reals` and `indices` (at least [`Capacity::storage`] long) into the arrays.
+    pub fn carve<M: Model>(
+        cap: &Capacity,
+        mut reals: &'a mut [R],
+        mut indices: &'a mut [u32],
+    ) -> Result<Self, CapacityError> {
+        let size = cap.storage::<M>();
+        if reals.len() < size.reals {
+            return Err(CapacityError::Storage {
+                buffer: "reals",
+                needed: size.reals,
+                given: reals.len(),
+            });
+        }
+        if indices.len() < size.indices {
+            return Err(CapacityError::Storage {
+                buffer: "indices",
+                needed: size.indices,
+                given: indices.len(),
+            });
+        }
+        let n = cap.particles;
+        let nr = if M::ROTATION { n } else { 0 };
+        let np = if M::ROTATION { cap.pairs() } else { 0 };
+        let r = &mut reals;
+        let i = &mut indices;
+        Ok(Self {
+            x: take(r, n),
+            y: take(r, n),
+            vx: take(r, n),
+            vy: take(r, n),
+            fx: take(r, n),
+            fy: take(r, n),
+            fx_prev: take(r, n),
+            fy_prev: take(r, n),
+            spin: take(r, nr),
+            torque: take(r, nr),
+            torque_prev: take(r, nr),
+            history: [take(r, np), take(r, np)],
+            cell_of: take(i, n),
+            cell_items: take(i, n),
+            cell_start: take(i, cap.cells + 1),
+            row_start: [take(i, n + 1), take(i, n + 1)],
+            partner: [take(i, cap.pairs()), take(i, cap.pairs())],
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dem::model::{Frictional, Smooth};
+
+    #[test]
+    fn short_buffers_are_refused_with_sizes() {
+        let cap = Capacity::new(4, 2, 9);
+        let size = cap.storage::<Frictional>();
+        let mut r = [0.0f64; 200];
+        let mut i = [0u32; 200];
+        assert!(size.reals <= 200 && size.indices <= 200);
+        assert!(Buffers::carve::<Frictional>(&cap, &mut r, &mut i).is_ok());
+        let err = Buffers::carve::<Frictional>(&cap, &mut r[..size.reals - 1], &mut i);
+        assert_eq!(
+            err.err(),
+            Some(CapacityError::Storage {
+                buffer: "reals",
+                needed: size.reals,
+                given: size.reals - 1
+            })
+        );
+    }
+
+    #[test]
+    fn smooth_discs_store_no_rotation() {
+        let cap = Capacity::new(100, 8, 50);
+        let (s, f) = (cap.storage::<Smooth>(), cap.storage::<Frictional>());
+        assert_eq!(f.reals - s.reals, 100 * 3 + 2 * 800);
+        assert_eq!(f.indices, s.indices);
+    }
+}
