@@ -420,6 +420,41 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(true)
     }
 
+    /// The elastic energy stored in the contacts: sum over touching pairs of k_n delta^2 / 2
+    /// plus, for rotating models, k_t u_t^2 / 2 (the tangential springs' histories). With the
+    /// kinetic energies it is the conserved total of an elastic (eta = 0), frictionless gas.
+    pub fn contact_energy(&self) -> R {
+        if !self.clock.list_valid {
+            return R::ZERO;
+        }
+        let (n, l) = (self.n, self.clock.list as usize);
+        let p = self.scene.contact;
+        let d2 = p.diameter * p.diameter;
+        let (periodic, le) = (self.periodic_x(), self.le_images());
+        let (start, partner) = (&self.b.row_start[l], &self.b.partner[l]);
+        let mut energy = R::ZERO;
+        for i in 0..n {
+            for q in start[i] as usize..start[i + 1] as usize {
+                let j = partner[q] as usize;
+                let (dx, dy) = (self.b.x[i] - self.b.x[j], self.b.y[i] - self.b.y[j]);
+                let (dx, dy, _) = match self.scene.boundary {
+                    Boundary::Walls(_) => periodic.image(dx, dy, R::ZERO),
+                    Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
+                };
+                let r2 = dx * dx + dy * dy;
+                if r2 < d2 {
+                    let overlap = p.diameter - r2.sqrt();
+                    energy += R::HALF * p.k_n * overlap * overlap;
+                    if M::ROTATION {
+                        let u = self.b.history[l][q];
+                        energy += R::HALF * p.k_t * u * u;
+                    }
+                }
+            }
+        }
+        energy
+    }
+
     /// Every free disc finite and (with walls) between the walls.
     fn check_discs(&self) -> Result<(), StepError> {
         let half = self.scene.height * R::HALF;

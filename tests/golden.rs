@@ -1,0 +1,57 @@
+//! Golden outputs: the state of small seeded scenes after a fixed number of steps, hashed over
+//! the bits of every position, velocity, spin and wall, is pinned here. CI runs this file in
+//! debug and in release: the hashes must agree, and must not change unless the physics or the
+//! summation order changes deliberately. If it does, rerun with `--nocapture`, check the change
+//! is intended, and replace the constant with the printed hash (say why in the commit).
+
+use granshear_kernel::dem::observe::state_hash;
+use granshear_kernel::dem::{Boundary, Frictional, Integrator, Model, Scene, Sim, Smooth};
+use granshear_kernel::rng::Rng;
+use granshear_tests::storage_for;
+
+/// 300 discs in a 50 x 50 shear cell (area fraction 0.094, the thesis's parameters), seed 2006,
+/// temperature 1, 2,000 steps of t_c/50.
+fn golden_hash<M: Model>(integrator: Integrator, lees_edwards: bool) -> u64 {
+    let mut scene = Scene::<f64>::thesis();
+    scene.particles = 300;
+    scene.width = 50.0;
+    scene.height = 50.0;
+    scene.integrator = integrator;
+    if lees_edwards {
+        scene.boundary = Boundary::LeesEdwards { speed: 1.0 };
+    }
+    let mut st = storage_for::<M>(&scene, 16);
+    let mut sim = Sim::<f64, M>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
+    sim.randomize(&mut Rng::new(2006), 1.0).unwrap();
+    sim.run(2000).unwrap();
+    let h = state_hash(&sim);
+    println!(
+        "{} {integrator:?} lees_edwards={lees_edwards}: {h:#018x}",
+        M::NAME
+    );
+    h
+}
+
+#[test]
+fn frictional_ab2_walls() {
+    assert_eq!(
+        golden_hash::<Frictional>(Integrator::AdamsBashforth2, false),
+        0x5200_a1e1_3ac6_9e9a
+    );
+}
+
+#[test]
+fn frictional_vv_lees_edwards() {
+    assert_eq!(
+        golden_hash::<Frictional>(Integrator::VelocityVerlet, true),
+        0x2063_cd0d_279d_23f7
+    );
+}
+
+#[test]
+fn smooth_ab2_walls() {
+    assert_eq!(
+        golden_hash::<Smooth>(Integrator::AdamsBashforth2, false),
+        0x6354_750d_d828_cb8c
+    );
+}
