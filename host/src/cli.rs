@@ -2,6 +2,8 @@
 
 use clap::{Parser, Subcommand};
 
+use crate::bench;
+
 /// granshear: simulate and understand sheared granular gases.
 #[derive(Debug, Parser)]
 #[command(version, about)]
@@ -13,12 +15,15 @@ pub struct Cli {
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Measure particle-steps per second on the thesis scene (single thread).
+    Bench(bench::BenchArgs),
+}
 
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
         None => Err("no default job yet".into()),
-        Some(command) => match command {},
+        Some(Command::Bench(args)) => bench::run(&args),
     }
 }

@@ -76,6 +76,9 @@ pub struct WallState<R> {
 pub trait Images<R: Real>: Copy {
     /// Minimum image of (dx, dy) = x_i - x_j with the relative x velocity dvx of that image.
     fn image(&self, dx: R, dy: R, dvx: R) -> (R, R, R);
+    /// A disc moved to (x, y) with x velocity vx, put back into the primary box (x within a
+    /// box width of it, y within a box height).
+    fn wrap(&self, x: R, y: R, vx: R) -> (R, R, R);
 }
 
 /// Periodic in x only (the wall scenes). Positions are kept in [0, W), so |dx| < W.
@@ -96,6 +99,11 @@ impl<R: Real> Images<R> for PeriodicX<R> {
             dx += self.lx;
         }
         (dx, dy, dvx)
+    }
+
+    #[inline(always)]
+    fn wrap(&self, x: R, y: R, vx: R) -> (R, R, R) {
+        (wrap(x, self.lx), y, vx)
     }
 }
 
@@ -133,6 +141,20 @@ impl<R: Real> Images<R> for LeesEdwards<R> {
         }
         dx -= self.lx * (dx * self.inv_lx + R::HALF).floor();
         (dx, dy, dvx)
+    }
+
+    #[inline(always)]
+    fn wrap(&self, mut x: R, mut y: R, mut vx: R) -> (R, R, R) {
+        if y >= self.half_ly {
+            y -= self.ly;
+            x -= self.offset;
+            vx -= self.du;
+        } else if y < -self.half_ly {
+            y += self.ly;
+            x += self.offset;
+            vx += self.du;
+        }
+        (wrap(x, self.lx), y, vx)
     }
 }
 

@@ -237,17 +237,16 @@ mod tests {
 
     #[test]
     fn friction_opposes_slip_and_obeys_coulomb() {
-        // Pure tangential slip v_t = +1 at a small overlap: the force must be negative along t
-        // and capped at mu F_n.
+        // Pure tangential slip v_t = +10 at overlap 0.01: the trial force -k_t v_t dt - eta_t v_t
+        // = -15 exceeds mu F_n = 6, so the force must be -6 along t.
         let k = PairKinematics {
             dx: 0.99,
-            dvy: 1.0,
+            dvy: 10.0,
             ..Default::default()
         };
         let c = contact::<f64, Frictional>(&law(), &k, 0.0, 1e-3).unwrap();
-        assert!(c.f_t < 0.0);
-        assert!(c.f_t.abs() <= 0.2 * c.f_n.abs() + 1e-15);
         assert!(c.sliding);
+        assert!((c.f_t + 0.2 * c.f_n).abs() < 1e-12, "{c:?}");
         // The truncated spring carries the whole Coulomb force.
         assert!((-750.0 * c.u_t - c.f_t).abs() < 1e-12);
     }

@@ -1,80 +1,106 @@
-//! The pair loop: the contact law over the neighbour list, accumulating forces and torques and
-//! updating each entry's tangential history. One monomorphic loop per (boundary, model).
+//! The pair loop: the contact law over the neighbour list, accumulating forces and torques,
+//! updating each entry's tangential history, and finishing each free disc as soon as its force
+//! is final (module [`integrate`](super::integrate), "Fused with the pair loop"). One
+//! monomorphic loop per (boundary, model, scheme).
+//!
+//! Summation order (pinned by the golden hashes): disc i's force is the contributions of rows
+//! k < i (as partner, in increasing k) accumulated from zero, plus the sum of its own row
+//! accumulated from zero in row order.
 
 use super::boundary::Images;
 use super::contact::{contact, PairKinematics};
+use super::integrate::{Discs, Update};
 use super::model::Model;
 use super::params::ContactLaw;
 use crate::Real;
 
-/// The arrays the pair loop reads and writes (all of length n, spin/torque/history empty for
-/// non-rotating models).
-pub(crate) struct PairArrays<'s, R> {
-    pub x: &'s [R],
-    pub y: &'s [R],
-    pub vx: &'s [R],
-    pub vy: &'s [R],
-    pub spin: &'s [R],
-    pub fx: &'s mut [R],
-    pub fy: &'s mut [R],
-    pub torque: &'s mut [R],
+/// The neighbour list the loop walks.
+pub(crate) struct Rows<'s, R> {
     pub start: &'s [u32],
     pub partner: &'s [u32],
+    /// One tangential history per entry (empty for non-rotating models).
     pub history: &'s mut [R],
 }
 
-/// Adds the contact forces of every listed pair to `fx`, `fy` (and `torque`), which the caller
-/// zeroed; returns the number of touching pairs. Invariant (from the list build): every partner
-/// index is below n and every row lies inside `partner`.
-pub(crate) fn accumulate<R: Real, I: Images<R>, M: Model>(
+/// What the loop reports.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Sweep<R> {
+    /// Touching pairs.
+    pub touching: u32,
+    /// Largest squared displacement of a free disc.
+    pub max_d2: R,
+}
+
+/// Runs the pair loop over all n = x.len() discs and finishes the `free` first ones with
+/// `update`; wall discs (index >= free) keep their accumulated force for the walls. `images`
+/// gives the minimum image at the current time, `wrap` puts moved discs back into the box (at
+/// the new time). Invariant (from the list build): partners are < n, rows lie inside `partner`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     law: &ContactLaw<R>,
     images: &I,
+    wrap: &I,
     dt: R,
-    a: PairArrays<'_, R>,
-) -> u32 {
-    let mut touching = 0u32;
-    let n = a.x.len();
+    free: usize,
+    rows: Rows<'_, R>,
+    d: &mut Discs<'_, R>,
+    update: U,
+) -> Sweep<R> {
+    let mut out = Sweep::<R>::default();
+    let n = d.x.len();
+    let d2 = law.params().diameter * law.params().diameter;
     for i in 0..n {
-        let (xi, yi, vxi, vyi) = (a.x[i], a.y[i], a.vx[i], a.vy[i]);
-        let wi = if M::ROTATION { a.spin[i] } else { R::ZERO };
+        let (xi, yi, vxi, vyi) = (d.x[i], d.y[i], d.vx[i], d.vy[i]);
+        let wi = if M::ROTATION { d.spin[i] } else { R::ZERO };
         let (mut fxi, mut fyi, mut ti) = (R::ZERO, R::ZERO, R::ZERO);
-        let row = a.start[i] as usize..a.start[i + 1] as usize;
-        for p in row {
-            let j = a.partner[p] as usize;
-            let (dx, dy, dvx) = images.image(xi - a.x[j], yi - a.y[j], vxi - a.vx[j]);
+        for p in rows.start[i] as usize..rows.start[i + 1] as usize {
+            let j = rows.partner[p] as usize;
+            let (dx, dy, dvx_image) = images.image(xi - d.x[j], yi - d.y[j], R::ZERO);
+            if !(dx * dx + dy * dy < d2) {
+                if M::ROTATION && rows.history[p] != R::ZERO {
+                    rows.history[p] = R::ZERO;
+                }
+                continue;
+            }
             let k = PairKinematics {
                 dx,
                 dy,
-                dvx,
-                dvy: vyi - a.vy[j],
-                spin_sum: if M::ROTATION { wi + a.spin[j] } else { R::ZERO },
+                dvx: vxi - d.vx[j] + dvx_image,
+                dvy: vyi - d.vy[j],
+                spin_sum: if M::ROTATION { wi + d.spin[j] } else { R::ZERO },
             };
-            let u_t = if M::ROTATION { a.history[p] } else { R::ZERO };
-            match contact::<R, M>(law, &k, u_t, dt) {
-                Some(c) => {
-                    touching += 1;
-                    fxi += c.fx;
-                    fyi += c.fy;
-                    a.fx[j] -= c.fx;
-                    a.fy[j] -= c.fy;
-                    if M::ROTATION {
-                        ti += c.torque;
-                        a.torque[j] += c.torque;
-                        a.history[p] = c.u_t;
-                    }
-                }
-                None => {
-                    if M::ROTATION {
-                        a.history[p] = R::ZERO;
-                    }
+            let u_t = if M::ROTATION {
+                rows.history[p]
+            } else {
+                R::ZERO
+            };
+            if let Some(c) = contact::<R, M>(law, &k, u_t, dt) {
+                out.touching += 1;
+                fxi += c.fx;
+                fyi += c.fy;
+                d.fx[j] -= c.fx;
+                d.fy[j] -= c.fy;
+                if M::ROTATION {
+                    ti += c.torque;
+                    d.torque[j] += c.torque;
+                    rows.history[p] = c.u_t;
                 }
             }
         }
-        a.fx[i] += fxi;
-        a.fy[i] += fyi;
-        if M::ROTATION {
-            a.torque[i] += ti;
+        let fx = d.fx[i] + fxi;
+        let fy = d.fy[i] + fyi;
+        let t = if M::ROTATION {
+            d.torque[i] + ti
+        } else {
+            R::ZERO
+        };
+        if i < free {
+            let moved = update.finish::<I, M>(i, (fx, fy, t), d, wrap);
+            out.max_d2 = out.max_d2.max(moved);
+        } else {
+            d.fx[i] = fx;
+            d.fy[i] = fy;
         }
     }
-    touching
+    out
 }

@@ -1,4 +1,4 @@
-//! Time integration of the free discs, as loops over slices.
+//! Time integration of the free discs.
 //!
 //! Adams-Bashforth-2 (thesis (2.39)-(2.40), the misprint corrected, SPEC 1):
 //!
@@ -20,93 +20,169 @@
 //! Positions and velocities are those of standard velocity Verlet; only the dashpot sees
 //! v(t) + dt a(t) (second order) instead of the half-step velocity (first order, as in LAMMPS).
 //!
-//! Each drift returns the largest squared displacement of the step, for the neighbour-list skin.
+//! ## Fused with the pair loop
+//!
+//! The pair loop visits the rows of the half neighbour list in index order, and row k only
+//! touches discs k and j > k. So when row i is done, disc i's force is final and no later row
+//! reads disc i: the loop finishes disc i right there ([`Update::finish`]), while its data are in
+//! cache, instead of in a second pass over all arrays. Each finish also stores the force as the
+//! "previous" force and zeroes the accumulator for the next step. Adams-Bashforth-2 is then one
+//! pass per step; velocity Verlet needs its drift ([`vv_drift`]) as a second pass, because the
+//! state between steps must be the physical x(t), v(t).
 
-use super::boundary::wrap;
+use super::boundary::Images;
+use super::model::Model;
 use crate::Real;
 
-/// One Adams-Bashforth-2 step for x, y (wrapped into [0, lx)) and v; returns the largest
-/// squared displacement. `c_new = 3 dt / (2m)`, `c_old = dt / (2m)`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn ab2_translate<R: Real>(
-    x: &mut [R],
-    y: &mut [R],
-    vx: &mut [R],
-    vy: &mut [R],
-    fx: &[R],
-    fy: &[R],
-    fx_prev: &[R],
-    fy_prev: &[R],
-    (c_new, c_old, half_dt, lx): (R, R, R, R),
+/// The per-disc arrays of the step (spin, torque, torque_prev empty for non-rotating models).
+pub(crate) struct Discs<'s, R> {
+    pub x: &'s mut [R],
+    pub y: &'s mut [R],
+    pub vx: &'s mut [R],
+    pub vy: &'s mut [R],
+    pub spin: &'s mut [R],
+    pub fx: &'s mut [R],
+    pub fy: &'s mut [R],
+    pub torque: &'s mut [R],
+    pub fx_prev: &'s mut [R],
+    pub fy_prev: &'s mut [R],
+    pub torque_prev: &'s mut [R],
+}
+
+/// What the fused loop does with a disc whose force is final.
+pub(crate) trait Update<R: Real>: Copy {
+    /// Finishes free disc i with its total force (fx, fy) and torque t; moves it (wrapping with
+    /// `wrap`) if the scheme does, and returns its squared displacement.
+    fn finish<W: Images<R>, M: Model>(
+        &self,
+        i: usize,
+        f: (R, R, R),
+        d: &mut Discs<'_, R>,
+        wrap: &W,
+    ) -> R;
+}
+
+/// Stores the force of disc i as the previous force and zeroes the accumulators.
+#[inline(always)]
+fn retire<R: Real, M: Model>(i: usize, (fx, fy, t): (R, R, R), d: &mut Discs<'_, R>) {
+    d.fx_prev[i] = fx;
+    d.fy_prev[i] = fy;
+    d.fx[i] = R::ZERO;
+    d.fy[i] = R::ZERO;
+    if M::ROTATION {
+        d.torque_prev[i] = t;
+        d.torque[i] = R::ZERO;
+    }
+}
+
+/// One Adams-Bashforth-2 step. `c_new = 3 dt/(2m)`, `c_old = dt/(2m)` (Euler on the first step:
+/// `c_new = dt/m`, `c_old = 0`); `ci_*` the same with I.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct AdamsBashforth2<R> {
+    pub c_new: R,
+    pub c_old: R,
+    pub ci_new: R,
+    pub ci_old: R,
+    pub half_dt: R,
+}
+
+impl<R: Real> Update<R> for AdamsBashforth2<R> {
+    #[inline(always)]
+    fn finish<W: Images<R>, M: Model>(
+        &self,
+        i: usize,
+        f: (R, R, R),
+        d: &mut Discs<'_, R>,
+        wrap: &W,
+    ) -> R {
+        let (vx, vy) = (d.vx[i], d.vy[i]);
+        let vx_new = vx + self.c_new * f.0 - self.c_old * d.fx_prev[i];
+        let vy_new = vy + self.c_new * f.1 - self.c_old * d.fy_prev[i];
+        let dx = self.half_dt * (vx + vx_new);
+        let dy = self.half_dt * (vy + vy_new);
+        let (x, y, vx) = wrap.wrap(d.x[i] + dx, d.y[i] + dy, vx_new);
+        d.x[i] = x;
+        d.y[i] = y;
+        d.vx[i] = vx;
+        d.vy[i] = vy_new;
+        if M::ROTATION {
+            d.spin[i] += self.ci_new * f.2 - self.ci_old * d.torque_prev[i];
+        }
+        retire::<R, M>(i, f, d);
+        dx * dx + dy * dy
+    }
+}
+
+/// The velocity-Verlet correction v += c (F(t+dt) - F(t)), c = dt/(2m) (ci = dt/(2I)).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct VerletCorrect<R> {
+    pub c: R,
+    pub ci: R,
+}
+
+impl<R: Real> Update<R> for VerletCorrect<R> {
+    #[inline(always)]
+    fn finish<W: Images<R>, M: Model>(
+        &self,
+        i: usize,
+        f: (R, R, R),
+        d: &mut Discs<'_, R>,
+        _: &W,
+    ) -> R {
+        d.vx[i] += self.c * (f.0 - d.fx_prev[i]);
+        d.vy[i] += self.c * (f.1 - d.fy_prev[i]);
+        if M::ROTATION {
+            d.spin[i] += self.ci * (f.2 - d.torque_prev[i]);
+        }
+        retire::<R, M>(i, f, d);
+        R::ZERO
+    }
+}
+
+/// Only stores the force (velocity Verlet's first force evaluation).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StoreForce;
+
+impl<R: Real> Update<R> for StoreForce {
+    #[inline(always)]
+    fn finish<W: Images<R>, M: Model>(
+        &self,
+        i: usize,
+        f: (R, R, R),
+        d: &mut Discs<'_, R>,
+        _: &W,
+    ) -> R {
+        retire::<R, M>(i, f, d);
+        R::ZERO
+    }
+}
+
+/// The velocity-Verlet drift with the predicted velocity, over the free discs:
+/// x += dt v + dt^2/(2m) F, v += dt/m F, omega += dt/I T. Returns the largest squared
+/// displacement.
+pub(crate) fn vv_drift<R: Real, W: Images<R>, M: Model>(
+    d: &mut Discs<'_, R>,
+    free: usize,
+    (dt, dt_over_m, dt_over_i): (R, R, R),
+    wrap: &W,
 ) -> R {
     let mut max_d2 = R::ZERO;
-    let n = x.len();
-    let (y, vx, vy) = (&mut y[..n], &mut vx[..n], &mut vy[..n]);
-    let (fx, fy, fx_prev, fy_prev) = (&fx[..n], &fy[..n], &fx_prev[..n], &fy_prev[..n]);
-    for i in 0..n {
-        let vx_new = vx[i] + c_new * fx[i] - c_old * fx_prev[i];
-        let vy_new = vy[i] + c_new * fy[i] - c_old * fy_prev[i];
-        let dx = half_dt * (vx[i] + vx_new);
-        let dy = half_dt * (vy[i] + vy_new);
-        x[i] = wrap(x[i] + dx, lx);
-        y[i] += dy;
-        vx[i] = vx_new;
-        vy[i] = vy_new;
+    let half_dt = dt * R::HALF;
+    for i in 0..free {
+        let (ax, ay) = (dt_over_m * d.fx_prev[i], dt_over_m * d.fy_prev[i]);
+        let dx = dt * d.vx[i] + half_dt * ax;
+        let dy = dt * d.vy[i] + half_dt * ay;
+        let (x, y, vx) = wrap.wrap(d.x[i] + dx, d.y[i] + dy, d.vx[i] + ax);
+        d.x[i] = x;
+        d.y[i] = y;
+        d.vx[i] = vx;
+        d.vy[i] += ay;
         max_d2 = max_d2.max(dx * dx + dy * dy);
     }
-    max_d2
-}
-
-/// One Adams-Bashforth-2 step for the spins: `c_new = 3 dt / (2I)`, `c_old = dt / (2I)`.
-pub(crate) fn ab2_rotate<R: Real>(
-    spin: &mut [R],
-    torque: &[R],
-    torque_prev: &[R],
-    c_new: R,
-    c_old: R,
-) {
-    for ((w, &t), &tp) in spin.iter_mut().zip(torque).zip(torque_prev) {
-        *w += c_new * t - c_old * tp;
-    }
-}
-
-/// The velocity-Verlet drift with the predicted velocity: x += dt v + dt^2/(2m) F,
-/// v += dt/m F. Returns the largest squared displacement.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn vv_drift<R: Real>(
-    x: &mut [R],
-    y: &mut [R],
-    vx: &mut [R],
-    vy: &mut [R],
-    fx: &[R],
-    fy: &[R],
-    (dt, half_dt2_over_m, dt_over_m, lx): (R, R, R, R),
-) -> R {
-    let mut max_d2 = R::ZERO;
-    let n = x.len();
-    let (y, vx, vy, fx, fy) = (&mut y[..n], &mut vx[..n], &mut vy[..n], &fx[..n], &fy[..n]);
-    for i in 0..n {
-        let dx = dt * vx[i] + half_dt2_over_m * fx[i];
-        let dy = dt * vy[i] + half_dt2_over_m * fy[i];
-        x[i] = wrap(x[i] + dx, lx);
-        y[i] += dy;
-        vx[i] += dt_over_m * fx[i];
-        vy[i] += dt_over_m * fy[i];
-        max_d2 = max_d2.max(dx * dx + dy * dy);
+    if M::ROTATION {
+        for (w, &t) in d.spin[..free].iter_mut().zip(&d.torque_prev[..free]) {
+            *w += dt_over_i * t;
+        }
     }
     max_d2
-}
-
-/// The velocity-Verlet spin prediction: omega += dt/I T.
-pub(crate) fn vv_spin_predict<R: Real>(spin: &mut [R], torque: &[R], dt_over_i: R) {
-    for (w, &t) in spin.iter_mut().zip(torque) {
-        *w += dt_over_i * t;
-    }
-}
-
-/// The velocity-Verlet correction v += c (F_new - F_old), c = dt/(2m) (or dt/(2I) for spins).
-pub(crate) fn vv_correct<R: Real>(v: &mut [R], f_new: &[R], f_old: &[R], c: R) {
-    for ((v, &f), &fo) in v.iter_mut().zip(f_new).zip(f_old) {
-        *v += c * (f - fo);
-    }
 }

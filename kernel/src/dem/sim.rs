@@ -13,8 +13,8 @@ use core::marker::PhantomData;
 use super::boundary::{wrap, Boundary, Images, LeesEdwards, PeriodicX, WallParams, WallState};
 use super::cells::Grid;
 use super::error::{InitError, SetupError, StepError};
-use super::forces::{accumulate, PairArrays};
-use super::integrate;
+use super::forces::{sweep, Rows, Sweep};
+use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
 use super::neighbours::{carry_history, ListRef, Search};
 use super::params::ContactLaw;
@@ -36,16 +36,13 @@ pub struct Clock<R> {
     pub walls: [WallState<R>; 2],
     /// x offset of the upper Lees-Edwards image, in [0, W).
     pub seam_offset: R,
-    /// Whether the force arrays hold valid forces of the current state (velocity Verlet) or of
-    /// the previous step (Adams-Bashforth-2).
+    /// Whether the previous-force arrays hold the forces of the last pair loop (F(t - dt) for
+    /// Adams-Bashforth-2, F(t) for velocity Verlet).
     pub forces_valid: bool,
     /// Bound on the displacement of any disc since the last rebuild.
     pub displacement: R,
     /// |seam drift| since the last rebuild.
     pub seam_drift: R,
-    /// Whether the current and previous force arrays have traded buffers an odd number of
-    /// times (restoring a checkpoint must carve them the same way round).
-    pub forces_swapped: bool,
     /// Whether a neighbour list is built.
     pub list_valid: bool,
     /// Which of the two list buffers is current.
@@ -478,48 +475,73 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(())
     }
 
-    /// Zeroes the force arrays and runs the pair loop; sets the walls' F_ex.
-    fn compute_forces(&mut self) -> u32 {
+    /// Runs the fused pair loop with `update` (module [`integrate`]); the walls' F_ex are then
+    /// summed from their discs, whose accumulators are cleared. Discs that move are wrapped with
+    /// the seam offset `wrap_offset` (that of the new time).
+    fn run_sweep<U: Update<R>>(&mut self, update: U, wrap_offset: R) -> Sweep<R> {
         let n = self.n;
-        self.b.fx[..n].fill(R::ZERO);
-        self.b.fy[..n].fill(R::ZERO);
-        if M::ROTATION {
-            self.b.torque[..n].fill(R::ZERO);
-        }
         let l = self.clock.list as usize;
-        let (periodic, le) = (self.periodic_x(), self.le_images());
-        let spin_len = if M::ROTATION { n } else { 0 };
+        let rot = if M::ROTATION { n } else { 0 };
         let pairs = self.b.row_start[l][n] as usize;
-        let arrays = PairArrays {
-            x: &self.b.x[..n],
-            y: &self.b.y[..n],
-            vx: &self.b.vx[..n],
-            vy: &self.b.vy[..n],
-            spin: &self.b.spin[..spin_len],
-            fx: &mut self.b.fx[..n],
-            fy: &mut self.b.fy[..n],
-            torque: &mut self.b.torque[..spin_len],
-            start: &self.b.row_start[l][..=n],
-            partner: &self.b.partner[l][..pairs],
+        let (periodic, le) = (self.periodic_x(), self.le_images());
+        let b = &mut self.b;
+        let rows = Rows {
+            start: &b.row_start[l][..=n],
+            partner: &b.partner[l][..pairs],
             history: if M::ROTATION {
-                &mut self.b.history[l][..pairs]
+                &mut b.history[l][..pairs]
             } else {
                 &mut []
             },
         };
-        let dt = self.scene.dt;
-        let touching = match self.scene.boundary {
-            Boundary::Walls(_) => accumulate::<R, _, M>(&self.law, &periodic, dt, arrays),
-            Boundary::LeesEdwards { .. } => accumulate::<R, _, M>(&self.law, &le, dt, arrays),
+        let mut d = Discs {
+            x: &mut b.x[..n],
+            y: &mut b.y[..n],
+            vx: &mut b.vx[..n],
+            vy: &mut b.vy[..n],
+            spin: &mut b.spin[..rot],
+            fx: &mut b.fx[..n],
+            fy: &mut b.fy[..n],
+            torque: &mut b.torque[..rot],
+            fx_prev: &mut b.fx_prev[..n],
+            fy_prev: &mut b.fy_prev[..n],
+            torque_prev: &mut b.torque_prev[..rot],
+        };
+        let (law, dt, free) = (&self.law, self.scene.dt, self.free);
+        let out = match self.scene.boundary {
+            Boundary::Walls(_) => {
+                sweep::<R, _, M, U>(law, &periodic, &periodic, dt, free, rows, &mut d, update)
+            }
+            Boundary::LeesEdwards { .. } => {
+                let wrap = LeesEdwards {
+                    offset: wrap_offset,
+                    ..le
+                };
+                sweep::<R, _, M, U>(law, &le, &wrap, dt, free, rows, &mut d, update)
+            }
         };
         let nw = self.wall_discs;
         for w in 0..2 {
-            let first = self.free + w * nw;
-            self.clock.walls[w].f_ex = self.b.fx[first..first + nw]
-                .iter()
-                .fold(R::ZERO, |s, &f| s + f);
+            let discs = self.free + w * nw..self.free + (w + 1) * nw;
+            self.clock.walls[w].f_ex = self.b.fx[discs.clone()].iter().fold(R::ZERO, |s, &f| s + f);
+            self.b.fx[discs.clone()].fill(R::ZERO);
+            self.b.fy[discs.clone()].fill(R::ZERO);
+            if M::ROTATION {
+                self.b.torque[discs].fill(R::ZERO);
+            }
         }
-        touching
+        out
+    }
+
+    /// The seam offset after this step.
+    fn next_seam_offset(&self) -> R {
+        match self.scene.boundary {
+            Boundary::LeesEdwards { speed } => wrap(
+                self.clock.seam_offset + R::TWO * speed * self.scene.dt,
+                self.scene.width,
+            ),
+            Boundary::Walls(_) => R::ZERO,
+        }
     }
 
     /// Advances the state by one step dt with the scene's integrator.
@@ -538,101 +560,90 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(())
     }
 
-    fn swap_forces(&mut self) {
-        let b = &mut self.b;
-        core::mem::swap(&mut b.fx, &mut b.fx_prev);
-        core::mem::swap(&mut b.fy, &mut b.fy_prev);
-        core::mem::swap(&mut b.torque, &mut b.torque_prev);
-        self.clock.forces_swapped = !self.clock.forces_swapped;
-    }
-
-    /// Thesis scheme (2.39)-(2.40): forces at t, then velocities and positions.
+    /// Thesis scheme (2.39)-(2.40), one fused pass: forces at t, then velocities and positions.
     fn step_ab2(&mut self) -> Result<StepReport, StepError> {
         let rebuilt = self.ensure_list()?;
-        let contacts = self.compute_forces();
-        let (f, dt) = (self.free, self.scene.dt);
-        if !self.clock.forces_valid {
-            // First step: no F(t - dt); take F(t), which makes it an Euler step.
-            let b = &mut self.b;
-            b.fx_prev[..f].copy_from_slice(&b.fx[..f]);
-            b.fy_prev[..f].copy_from_slice(&b.fy[..f]);
-            if M::ROTATION {
-                b.torque_prev[..f].copy_from_slice(&b.torque[..f]);
-            }
-            for w in 0..2 {
-                self.clock.walls[w].a_prev = self.wall_acceleration(w, self.clock.walls[w].u);
-            }
-        }
+        let (dt, m, i) = (self.scene.dt, self.scene.mass, self.scene.inertia);
+        let first = !self.clock.forces_valid;
         let half_dt = dt * R::HALF;
-        let c_m = half_dt / self.scene.mass;
-        let b = &mut self.b;
-        let max_d2 = integrate::ab2_translate(
-            &mut b.x[..f],
-            &mut b.y[..f],
-            &mut b.vx[..f],
-            &mut b.vy[..f],
-            &b.fx[..f],
-            &b.fy[..f],
-            &b.fx_prev[..f],
-            &b.fy_prev[..f],
-            (R::from_f64(3.0) * c_m, c_m, half_dt, self.scene.width),
-        );
-        if M::ROTATION {
-            let c_i = half_dt / self.scene.inertia;
-            integrate::ab2_rotate(
-                &mut b.spin[..f],
-                &b.torque[..f],
-                &b.torque_prev[..f],
-                R::from_f64(3.0) * c_i,
-                c_i,
-            );
-        }
+        let three = R::from_f64(3.0);
+        // The first step has no F(t - dt): Euler.
+        let (c_new, c_old) = if first {
+            (dt, R::ZERO)
+        } else {
+            (three * half_dt, half_dt)
+        };
+        let scheme = AdamsBashforth2 {
+            c_new: c_new / m,
+            c_old: c_old / m,
+            ci_new: c_new / i,
+            ci_old: c_old / i,
+            half_dt,
+        };
+        let out = self.run_sweep(scheme, self.next_seam_offset());
         let mut wall_move = R::ZERO;
         for w in 0..2 {
             let a = self.wall_acceleration(w, self.clock.walls[w].u);
             let wall = &mut self.clock.walls[w];
-            let u_new = wall.u + half_dt * (R::from_f64(3.0) * a - wall.a_prev);
+            if first {
+                wall.a_prev = a;
+            }
+            let u_new = wall.u + half_dt * (three * a - wall.a_prev);
             let dx = half_dt * (wall.u + u_new);
             wall.x += dx;
             wall.u = u_new;
             wall.a_prev = a;
             wall_move = wall_move.max(dx.abs());
         }
-        self.swap_forces();
         self.clock.forces_valid = true;
-        self.finish_step(max_d2.sqrt().max(wall_move));
-        Ok(StepReport { contacts, rebuilt })
+        self.finish_step(out.max_d2.sqrt().max(wall_move));
+        Ok(StepReport {
+            contacts: out.touching,
+            rebuilt,
+        })
     }
 
-    /// Velocity Verlet with the predicted velocity (module [`integrate`]).
+    /// Velocity Verlet with the predicted velocity (module [`integrate`]): a drift pass, then
+    /// the fused pair loop with the velocity correction.
     fn step_vv(&mut self) -> Result<StepReport, StepError> {
         let mut rebuilt = false;
         if !self.clock.forces_valid {
             rebuilt |= self.ensure_list()?;
-            self.compute_forces();
+            self.run_sweep(StoreForce, self.clock.seam_offset);
             self.clock.forces_valid = true;
         }
-        self.swap_forces();
-        let (f, dt) = (self.free, self.scene.dt);
+        let (dt, m, inertia) = (self.scene.dt, self.scene.mass, self.scene.inertia);
         let half_dt = dt * R::HALF;
-        let m = self.scene.mass;
+        let n = self.n;
+        let rot = if M::ROTATION { n } else { 0 };
+        let wrap_le = LeesEdwards {
+            offset: self.next_seam_offset(),
+            ..self.le_images()
+        };
+        let periodic = self.periodic_x();
         let b = &mut self.b;
-        let max_d2 = integrate::vv_drift(
-            &mut b.x[..f],
-            &mut b.y[..f],
-            &mut b.vx[..f],
-            &mut b.vy[..f],
-            &b.fx_prev[..f],
-            &b.fy_prev[..f],
-            (dt, half_dt * dt / m, dt / m, self.scene.width),
-        );
-        if M::ROTATION {
-            integrate::vv_spin_predict(
-                &mut b.spin[..f],
-                &b.torque_prev[..f],
-                dt / self.scene.inertia,
-            );
-        }
+        let mut d = Discs {
+            x: &mut b.x[..n],
+            y: &mut b.y[..n],
+            vx: &mut b.vx[..n],
+            vy: &mut b.vy[..n],
+            spin: &mut b.spin[..rot],
+            fx: &mut b.fx[..n],
+            fy: &mut b.fy[..n],
+            torque: &mut b.torque[..rot],
+            fx_prev: &mut b.fx_prev[..n],
+            fy_prev: &mut b.fy_prev[..n],
+            torque_prev: &mut b.torque_prev[..rot],
+        };
+        let coefficients = (dt, dt / m, dt / inertia);
+        let max_d2 = match self.scene.boundary {
+            Boundary::Walls(_) => {
+                integrate::vv_drift::<R, _, M>(&mut d, self.free, coefficients, &periodic)
+            }
+            Boundary::LeesEdwards { .. } => {
+                integrate::vv_drift::<R, _, M>(&mut d, self.free, coefficients, &wrap_le)
+            }
+        };
         let mut a_old = [R::ZERO; 2];
         let mut wall_move = R::ZERO;
         for (w, a_old) in a_old.iter_mut().enumerate() {
@@ -645,52 +656,30 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         }
         self.finish_step(max_d2.sqrt().max(wall_move));
         rebuilt |= self.ensure_list()?;
-        let contacts = self.compute_forces();
-        let b = &mut self.b;
-        let c = half_dt / m;
-        integrate::vv_correct(&mut b.vx[..f], &b.fx[..f], &b.fx_prev[..f], c);
-        integrate::vv_correct(&mut b.vy[..f], &b.fy[..f], &b.fy_prev[..f], c);
-        if M::ROTATION {
-            let c = half_dt / self.scene.inertia;
-            integrate::vv_correct(&mut b.spin[..f], &b.torque[..f], &b.torque_prev[..f], c);
-        }
+        let scheme = VerletCorrect {
+            c: half_dt / m,
+            ci: half_dt / inertia,
+        };
+        let out = self.run_sweep(scheme, self.clock.seam_offset);
         for (w, a_old) in a_old.iter().enumerate() {
             let a_new = self.wall_acceleration(w, self.clock.walls[w].u);
             self.clock.walls[w].u += half_dt * (a_new - *a_old);
         }
         self.place_walls();
-        Ok(StepReport { contacts, rebuilt })
+        Ok(StepReport {
+            contacts: out.touching,
+            rebuilt,
+        })
     }
 
-    /// The end of every step's drift: walls placed, the seam advanced (discs crossing it
-    /// wrapped with the image's shift and velocity), the skin bookkeeping and the clock.
+    /// The end of every step's drift: walls placed, the seam advanced, the skin bookkeeping and
+    /// the clock.
     fn finish_step(&mut self, max_move: R) {
-        self.place_walls();
         if let Boundary::LeesEdwards { speed } = self.scene.boundary {
-            let (lx, ly) = (self.scene.width, self.scene.height);
-            let du = R::TWO * speed;
-            let step = du * self.scene.dt;
-            self.clock.seam_offset = wrap(self.clock.seam_offset + step, lx);
-            self.clock.seam_drift += step.abs();
-            let (off, half) = (self.clock.seam_offset, ly * R::HALF);
-            let f = self.free;
-            let b = &mut self.b;
-            for ((x, y), vx) in b.x[..f]
-                .iter_mut()
-                .zip(b.y[..f].iter_mut())
-                .zip(b.vx[..f].iter_mut())
-            {
-                if *y >= half {
-                    *y -= ly;
-                    *x = wrap(*x - off, lx);
-                    *vx -= du;
-                } else if *y < -half {
-                    *y += ly;
-                    *x = wrap(*x + off, lx);
-                    *vx += du;
-                }
-            }
+            self.clock.seam_offset = self.next_seam_offset();
+            self.clock.seam_drift += (R::TWO * speed * self.scene.dt).abs();
         }
+        self.place_walls();
         self.clock.displacement += max_move;
         self.clock.time += self.scene.dt;
         self.clock.steps += 1;
