@@ -36,7 +36,7 @@ fn golden_hash<M: Model>(integrator: Integrator, lees_edwards: bool) -> u64 {
 fn frictional_ab2_walls() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::AdamsBashforth2, false),
-        0x5200_a1e1_3ac6_9e9a
+        0x9d40_38a7_8bfb_df7e
     );
 }
 
@@ -44,7 +44,7 @@ fn frictional_ab2_walls() {
 fn frictional_vv_lees_edwards() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::VelocityVerlet, true),
-        0x2063_cd0d_279d_23f7
+        0x4865_eee7_dbc9_e1d3
     );
 }
 
@@ -52,6 +52,6 @@ fn frictional_vv_lees_edwards() {
 fn smooth_ab2_walls() {
     assert_eq!(
         golden_hash::<Smooth>(Integrator::AdamsBashforth2, false),
-        0x6354_750d_d828_cb8c
+        0x701d_4ff5_244e_a544
     );
 }

@@ -13,9 +13,9 @@ fn relative(sim: &Sim<'_, f64, Frictional>, du_image: f64) -> [f64; 6] {
     let p = sim.particles();
     let (w, h) = (sim.scene().width, sim.scene().height);
     let off = sim.clock().seam_offset;
-    let mut dx = p.x[0] - p.x[1];
-    let mut dy = p.y[0] - p.y[1];
-    let mut dvx = p.vx[0] - p.vx[1];
+    let mut dx = p.pos[0][0] - p.pos[1][0];
+    let mut dy = p.pos[0][1] - p.pos[1][1];
+    let mut dvx = p.vel[0][0] - p.vel[1][0];
     if dy > h / 2.0 {
         dy -= h;
         dx -= off;
@@ -26,7 +26,7 @@ fn relative(sim: &Sim<'_, f64, Frictional>, du_image: f64) -> [f64; 6] {
         dvx += du_image;
     }
     dx -= w * (dx / w).round();
-    [dx, dy, dvx, p.vy[0] - p.vy[1], p.spin[0], p.spin[1]]
+    [dx, dy, dvx, p.vel[0][1] - p.vel[1][1], p.spin[0], p.spin[1]]
 }
 
 /// Runs the pair placed at `a` and `a + d` for 80 steps and returns its relative trajectory.

@@ -29,7 +29,7 @@ fn measured_e(integrator: Integrator, steps_per_tc: f64, phase: f64) -> f64 {
         }
     }
     let p = sim.particles();
-    p.vx[1] - p.vx[0]
+    p.vel[1][0] - p.vel[0][0]
 }
 
 /// The largest error in e over 16 contact phases within a step.

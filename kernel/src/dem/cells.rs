@@ -82,11 +82,11 @@ impl<R: Real> Grid<R> {
 
     /// Sorts discs 0..n into cells: `cell_of[i]` is the cell of disc i, the members of cell c are
     /// `items[start[c]..start[c + 1]]` in increasing order.
-    pub fn bin(&self, x: &[R], y: &[R], cell_of: &mut [u32], items: &mut [u32], start: &mut [u32]) {
+    pub fn bin(&self, pos: &[[R; 2]], cell_of: &mut [u32], items: &mut [u32], start: &mut [u32]) {
         let nc = self.cells();
         let start = &mut start[..=nc];
         start.fill(0);
-        for ((c, &xi), &yi) in cell_of.iter_mut().zip(x).zip(y) {
+        for (c, &[xi, yi]) in cell_of.iter_mut().zip(pos) {
             let cell = self.row(yi) * self.nx + self.column(xi);
             *c = cell as u32;
             start[cell] += 1;
@@ -117,12 +117,17 @@ mod tests {
     fn counting_sort_puts_every_disc_in_its_cell_once() {
         let grid = Grid::<f64>::new(10.0, -5.0, 5.0, 1.2, false, 100).unwrap();
         assert_eq!((grid.nx, grid.ny), (8, 8));
-        let x = [0.1, 9.9, 5.0, 0.2, 3.3];
-        let y = [-4.9, 4.9, 0.0, -4.95, 7.0];
+        let pos = [
+            [0.1, -4.9],
+            [9.9, 4.9],
+            [5.0, 0.0],
+            [0.2, -4.95],
+            [3.3, 7.0],
+        ];
         let mut cell_of = [0u32; 5];
         let mut items = [0u32; 5];
         let mut start = [0u32; 65];
-        grid.bin(&x, &y, &mut cell_of, &mut items, &mut start);
+        grid.bin(&pos, &mut cell_of, &mut items, &mut start);
         assert_eq!(start[64], 5);
         assert_eq!(&items[start[0] as usize..start[1] as usize], &[0, 3]);
         for (i, &c) in cell_of.iter().enumerate() {

@@ -31,7 +31,7 @@ pub(crate) struct Sweep<R> {
     pub max_d2: R,
 }
 
-/// Runs the pair loop over all n = x.len() discs and finishes the `free` first ones with
+/// Runs the pair loop over all n = pos.len() discs and finishes the `free` first ones with
 /// `update`; wall discs (index >= free) keep their accumulated force for the walls. `images`
 /// gives the minimum image at the current time, `wrap` puts moved discs back into the box (at
 /// the new time). Invariant (from the list build): partners are < n, rows lie inside `partner`.
@@ -47,26 +47,29 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     update: U,
 ) -> Sweep<R> {
     let mut out = Sweep::<R>::default();
-    let n = d.x.len();
+    let n = d.pos.len();
+    let d = &mut d.cut(n, M::ROTATION);
     let d2 = law.params().diameter * law.params().diameter;
     for i in 0..n {
-        let (xi, yi, vxi, vyi) = (d.x[i], d.y[i], d.vx[i], d.vy[i]);
+        let ([xi, yi], [vxi, vyi]) = (d.pos[i], d.vel[i]);
         let wi = if M::ROTATION { d.spin[i] } else { R::ZERO };
         let (mut fxi, mut fyi, mut ti) = (R::ZERO, R::ZERO, R::ZERO);
         for p in rows.start[i] as usize..rows.start[i + 1] as usize {
             let j = rows.partner[p] as usize;
-            let (dx, dy, dvx_image) = images.image(xi - d.x[j], yi - d.y[j], R::ZERO);
+            let [xj, yj] = d.pos[j];
+            let (dx, dy, dvx_image) = images.image(xi - xj, yi - yj, R::ZERO);
             if !(dx * dx + dy * dy < d2) {
                 if M::ROTATION && rows.history[p] != R::ZERO {
                     rows.history[p] = R::ZERO;
                 }
                 continue;
             }
+            let [vxj, vyj] = d.vel[j];
             let k = PairKinematics {
                 dx,
                 dy,
-                dvx: vxi - d.vx[j] + dvx_image,
-                dvy: vyi - d.vy[j],
+                dvx: vxi - vxj + dvx_image,
+                dvy: vyi - vyj,
                 spin_sum: if M::ROTATION { wi + d.spin[j] } else { R::ZERO },
             };
             let u_t = if M::ROTATION {
@@ -78,8 +81,9 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
                 out.touching += 1;
                 fxi += c.fx;
                 fyi += c.fy;
-                d.fx[j] -= c.fx;
-                d.fy[j] -= c.fy;
+                let fj = &mut d.force[j];
+                fj[0] -= c.fx;
+                fj[1] -= c.fy;
                 if M::ROTATION {
                     ti += c.torque;
                     d.torque[j] += c.torque;
@@ -87,19 +91,18 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
                 }
             }
         }
-        let fx = d.fx[i] + fxi;
-        let fy = d.fy[i] + fyi;
+        let [fx, fy] = d.force[i];
+        let f = [fx + fxi, fy + fyi];
         let t = if M::ROTATION {
             d.torque[i] + ti
         } else {
             R::ZERO
         };
         if i < free {
-            let moved = update.finish::<I, M>(i, (fx, fy, t), d, wrap);
+            let moved = update.finish::<I, M>(i, f, t, d, wrap);
             out.max_d2 = out.max_d2.max(moved);
         } else {
-            d.fx[i] = fx;
-            d.fy[i] = fy;
+            d.force[i] = f;
         }
     }
     out

@@ -36,27 +36,42 @@ use crate::Real;
 
 /// The per-disc arrays of the step (spin, torque, torque_prev empty for non-rotating models).
 pub(crate) struct Discs<'s, R> {
-    pub x: &'s mut [R],
-    pub y: &'s mut [R],
-    pub vx: &'s mut [R],
-    pub vy: &'s mut [R],
+    pub pos: &'s mut [[R; 2]],
+    pub vel: &'s mut [[R; 2]],
+    pub force: &'s mut [[R; 2]],
+    pub force_prev: &'s mut [[R; 2]],
     pub spin: &'s mut [R],
-    pub fx: &'s mut [R],
-    pub fy: &'s mut [R],
     pub torque: &'s mut [R],
-    pub fx_prev: &'s mut [R],
-    pub fy_prev: &'s mut [R],
     pub torque_prev: &'s mut [R],
+}
+
+impl<R> Discs<'_, R> {
+    /// The same arrays cut to exactly `n` discs (`n` or 0 for the rotational ones), so that
+    /// indexing by i < n needs no bounds checks in the hot loops.
+    #[inline(always)]
+    pub fn cut(&mut self, n: usize, rotation: bool) -> Discs<'_, R> {
+        let nr = if rotation { n } else { 0 };
+        Discs {
+            pos: &mut self.pos[..n],
+            vel: &mut self.vel[..n],
+            force: &mut self.force[..n],
+            force_prev: &mut self.force_prev[..n],
+            spin: &mut self.spin[..nr],
+            torque: &mut self.torque[..nr],
+            torque_prev: &mut self.torque_prev[..nr],
+        }
+    }
 }
 
 /// What the fused loop does with a disc whose force is final.
 pub(crate) trait Update<R: Real>: Copy {
-    /// Finishes free disc i with its total force (fx, fy) and torque t; moves it (wrapping with
+    /// Finishes free disc i with its total force f and torque t; moves it (wrapping with
     /// `wrap`) if the scheme does, and returns its squared displacement.
     fn finish<W: Images<R>, M: Model>(
         &self,
         i: usize,
-        f: (R, R, R),
+        f: [R; 2],
+        t: R,
         d: &mut Discs<'_, R>,
         wrap: &W,
     ) -> R;
@@ -64,11 +79,9 @@ pub(crate) trait Update<R: Real>: Copy {
 
 /// Stores the force of disc i as the previous force and zeroes the accumulators.
 #[inline(always)]
-fn retire<R: Real, M: Model>(i: usize, (fx, fy, t): (R, R, R), d: &mut Discs<'_, R>) {
-    d.fx_prev[i] = fx;
-    d.fy_prev[i] = fy;
-    d.fx[i] = R::ZERO;
-    d.fy[i] = R::ZERO;
+fn retire<R: Real, M: Model>(i: usize, f: [R; 2], t: R, d: &mut Discs<'_, R>) {
+    d.force_prev[i] = f;
+    d.force[i] = [R::ZERO; 2];
     if M::ROTATION {
         d.torque_prev[i] = t;
         d.torque[i] = R::ZERO;
@@ -91,24 +104,24 @@ impl<R: Real> Update<R> for AdamsBashforth2<R> {
     fn finish<W: Images<R>, M: Model>(
         &self,
         i: usize,
-        f: (R, R, R),
+        f: [R; 2],
+        t: R,
         d: &mut Discs<'_, R>,
         wrap: &W,
     ) -> R {
-        let (vx, vy) = (d.vx[i], d.vy[i]);
-        let vx_new = vx + self.c_new * f.0 - self.c_old * d.fx_prev[i];
-        let vy_new = vy + self.c_new * f.1 - self.c_old * d.fy_prev[i];
+        let ([vx, vy], [px, py]) = (d.vel[i], d.force_prev[i]);
+        let vx_new = vx + self.c_new * f[0] - self.c_old * px;
+        let vy_new = vy + self.c_new * f[1] - self.c_old * py;
         let dx = self.half_dt * (vx + vx_new);
         let dy = self.half_dt * (vy + vy_new);
-        let (x, y, vx) = wrap.wrap(d.x[i] + dx, d.y[i] + dy, vx_new);
-        d.x[i] = x;
-        d.y[i] = y;
-        d.vx[i] = vx;
-        d.vy[i] = vy_new;
+        let [x, y] = d.pos[i];
+        let (x, y, vx) = wrap.wrap(x + dx, y + dy, vx_new);
+        d.pos[i] = [x, y];
+        d.vel[i] = [vx, vy_new];
         if M::ROTATION {
-            d.spin[i] += self.ci_new * f.2 - self.ci_old * d.torque_prev[i];
+            d.spin[i] += self.ci_new * t - self.ci_old * d.torque_prev[i];
         }
-        retire::<R, M>(i, f, d);
+        retire::<R, M>(i, f, t, d);
         dx * dx + dy * dy
     }
 }
@@ -125,16 +138,17 @@ impl<R: Real> Update<R> for VerletCorrect<R> {
     fn finish<W: Images<R>, M: Model>(
         &self,
         i: usize,
-        f: (R, R, R),
+        f: [R; 2],
+        t: R,
         d: &mut Discs<'_, R>,
         _: &W,
     ) -> R {
-        d.vx[i] += self.c * (f.0 - d.fx_prev[i]);
-        d.vy[i] += self.c * (f.1 - d.fy_prev[i]);
+        let ([vx, vy], [px, py]) = (d.vel[i], d.force_prev[i]);
+        d.vel[i] = [vx + self.c * (f[0] - px), vy + self.c * (f[1] - py)];
         if M::ROTATION {
-            d.spin[i] += self.ci * (f.2 - d.torque_prev[i]);
+            d.spin[i] += self.ci * (t - d.torque_prev[i]);
         }
-        retire::<R, M>(i, f, d);
+        retire::<R, M>(i, f, t, d);
         R::ZERO
     }
 }
@@ -148,11 +162,12 @@ impl<R: Real> Update<R> for StoreForce {
     fn finish<W: Images<R>, M: Model>(
         &self,
         i: usize,
-        f: (R, R, R),
+        f: [R; 2],
+        t: R,
         d: &mut Discs<'_, R>,
         _: &W,
     ) -> R {
-        retire::<R, M>(i, f, d);
+        retire::<R, M>(i, f, t, d);
         R::ZERO
     }
 }
@@ -168,19 +183,21 @@ pub(crate) fn vv_drift<R: Real, W: Images<R>, M: Model>(
 ) -> R {
     let mut max_d2 = R::ZERO;
     let half_dt = dt * R::HALF;
+    let free = free.min(d.pos.len());
+    let d = &mut d.cut(free, M::ROTATION);
     for i in 0..free {
-        let (ax, ay) = (dt_over_m * d.fx_prev[i], dt_over_m * d.fy_prev[i]);
-        let dx = dt * d.vx[i] + half_dt * ax;
-        let dy = dt * d.vy[i] + half_dt * ay;
-        let (x, y, vx) = wrap.wrap(d.x[i] + dx, d.y[i] + dy, d.vx[i] + ax);
-        d.x[i] = x;
-        d.y[i] = y;
-        d.vx[i] = vx;
-        d.vy[i] += ay;
+        let ([vx, vy], [fx, fy]) = (d.vel[i], d.force_prev[i]);
+        let (ax, ay) = (dt_over_m * fx, dt_over_m * fy);
+        let dx = dt * vx + half_dt * ax;
+        let dy = dt * vy + half_dt * ay;
+        let [x, y] = d.pos[i];
+        let (x, y, vx) = wrap.wrap(x + dx, y + dy, vx + ax);
+        d.pos[i] = [x, y];
+        d.vel[i] = [vx, vy + ay];
         max_d2 = max_d2.max(dx * dx + dy * dy);
     }
     if M::ROTATION {
-        for (w, &t) in d.spin[..free].iter_mut().zip(&d.torque_prev[..free]) {
+        for (w, &t) in d.spin.iter_mut().zip(d.torque_prev.iter()) {
             *w += dt_over_i * t;
         }
     }

@@ -27,11 +27,11 @@ pub(crate) struct Search<'g, R, I> {
 }
 
 impl<R: Real, I: Images<R>> Search<'_, R, I> {
-    /// Builds rows 0..x.len() into `start` (length n + 1) and `partner`; returns the pair count.
+    /// Builds rows 0..pos.len() into `start` (length n + 1) and `partner`; returns the pair
+    /// count.
     pub fn build(
         &self,
-        x: &[R],
-        y: &[R],
+        pos: &[[R; 2]],
         cell_items: &[u32],
         cell_start: &[u32],
         start: &mut [u32],
@@ -41,8 +41,7 @@ impl<R: Real, I: Images<R>> Search<'_, R, I> {
         let cutoff2 = self.cutoff * self.cutoff;
         let mut count = 0usize;
         start[0] = 0;
-        for i in 0..x.len() {
-            let (xi, yi) = (x[i], y[i]);
+        for (i, &[xi, yi]) in pos.iter().enumerate() {
             let row_begin = count;
             let ry = g.row(yi) as i64;
             for d in -1i64..=1 {
@@ -72,7 +71,8 @@ impl<R: Real, I: Images<R>> Search<'_, R, I> {
                         if ju <= i || (i >= self.free && ju >= self.free) {
                             continue;
                         }
-                        let (dx, dy, _) = self.images.image(xi - x[ju], yi - y[ju], R::ZERO);
+                        let [xj, yj] = pos[ju];
+                        let (dx, dy, _) = self.images.image(xi - xj, yi - yj, R::ZERO);
                         if dx * dx + dy * dy < cutoff2 {
                             if count - row_begin >= self.per_row {
                                 return Err(CapacityError::Neighbours {

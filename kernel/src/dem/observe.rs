@@ -35,10 +35,10 @@ impl<R: Real> Energies<R> {
 pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> Energies<R> {
     let p = sim.particles();
     let s = sim.scene();
-    let v2 =
-        p.vx.iter()
-            .zip(p.vy)
-            .fold(R::ZERO, |acc, (&vx, &vy)| acc + vx * vx + vy * vy);
+    let v2 = p
+        .vel
+        .iter()
+        .fold(R::ZERO, |acc, &[vx, vy]| acc + vx * vx + vy * vy);
     let w2 = p.spin.iter().fold(R::ZERO, |acc, &w| acc + w * w);
     Energies {
         translational: R::HALF * s.mass * v2,
@@ -50,8 +50,10 @@ pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> Energies<R> {
 pub fn momentum<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> (R, R) {
     let p = sim.particles();
     let m = sim.scene().mass;
-    let px = p.vx.iter().fold(R::ZERO, |a, &v| a + v);
-    let py = p.vy.iter().fold(R::ZERO, |a, &v| a + v);
+    let [px, py] = p
+        .vel
+        .iter()
+        .fold([R::ZERO; 2], |[sx, sy], &[vx, vy]| [sx + vx, sy + vy]);
     (m * px, m * py)
 }
 
@@ -135,13 +137,12 @@ impl<'a, R: Real> ProfileSums<'a, R> {
         let height = sim.scene().height;
         let scale = R::from_u32(bins as u32) / height;
         let y0 = -height * R::HALF;
-        for i in 0..p.x.len() {
-            let k = ((p.y[i] - y0) * scale).floor().to_f64();
+        for (i, (&[_, y], &[vx, vy])) in p.pos.iter().zip(p.vel).enumerate() {
+            let k = ((y - y0) * scale).floor().to_f64();
             if !(k >= 0.0 && k < bins as f64) {
                 continue;
             }
             let k = k as usize;
-            let (vx, vy) = (p.vx[i], p.vy[i]);
             self.count[k] += R::ONE;
             self.vx[k] += vx;
             self.vy[k] += vy;
@@ -198,10 +199,14 @@ pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> u64 {
         }
     };
     let p = sim.particles();
-    for a in [p.x, p.y, p.vx, p.vy, p.spin] {
-        for &v in a {
-            eat(v.to_bits_u64());
+    for a in [p.pos, p.vel] {
+        for &[x, y] in a {
+            eat(x.to_bits_u64());
+            eat(y.to_bits_u64());
         }
+    }
+    for &w in p.spin {
+        eat(w.to_bits_u64());
     }
     let c = sim.clock();
     for w in &c.walls {

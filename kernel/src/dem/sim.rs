@@ -78,14 +78,10 @@ pub struct Sim<'a, R: Real, M: Model> {
 /// Read access to the discs (all slices of length N: free particles only).
 #[derive(Clone, Copy, Debug)]
 pub struct ParticleView<'s, R> {
-    /// x in [0, W).
-    pub x: &'s [R],
-    /// y.
-    pub y: &'s [R],
-    /// vx.
-    pub vx: &'s [R],
-    /// vy.
-    pub vy: &'s [R],
+    /// Positions [x, y], x in [0, W).
+    pub pos: &'s [[R; 2]],
+    /// Velocities [vx, vy].
+    pub vel: &'s [[R; 2]],
     /// Spin (empty for non-rotating models).
     pub spin: &'s [R],
 }
@@ -143,16 +139,12 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     fn reset_state(&mut self) {
         let n = self.n;
         for a in [
-            &mut self.b.x,
-            &mut self.b.y,
-            &mut self.b.vx,
-            &mut self.b.vy,
-            &mut self.b.fx,
-            &mut self.b.fy,
-            &mut self.b.fx_prev,
-            &mut self.b.fy_prev,
+            &mut self.b.pos,
+            &mut self.b.vel,
+            &mut self.b.force,
+            &mut self.b.force_prev,
         ] {
-            a[..n].fill(R::ZERO);
+            a[..n].fill([R::ZERO; 2]);
         }
         if M::ROTATION {
             for a in [
@@ -181,10 +173,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     pub fn particles(&self) -> ParticleView<'_, R> {
         let f = self.free;
         ParticleView {
-            x: &self.b.x[..f],
-            y: &self.b.y[..f],
-            vx: &self.b.vx[..f],
-            vy: &self.b.vy[..f],
+            pos: &self.b.pos[..f],
+            vel: &self.b.vel[..f],
             spin: if M::ROTATION { &self.b.spin[..f] } else { &[] },
         }
     }
@@ -196,10 +186,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             return;
         }
         let lx = self.scene.width;
-        self.b.x[i] = pos.0 - lx * (pos.0 / lx).floor();
-        self.b.y[i] = pos.1;
-        self.b.vx[i] = vel.0;
-        self.b.vy[i] = vel.1;
+        self.b.pos[i] = [pos.0 - lx * (pos.0 / lx).floor(), pos.1];
+        self.b.vel[i] = [vel.0, vel.1];
         if M::ROTATION {
             self.b.spin[i] = spin;
         }
@@ -244,7 +232,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 let x = rng.uniform::<R>() * lx;
                 let y = y_lo + rng.uniform::<R>() * (y_hi - y_lo);
                 let clear = (0..i).all(|j| {
-                    let (dx, dy) = (x - self.b.x[j], y - self.b.y[j]);
+                    let [xj, yj] = self.b.pos[j];
+                    let (dx, dy) = (x - xj, y - yj);
                     let (dx, dy, _) = match self.scene.boundary {
                         Boundary::Walls(_) => images.image(dx, dy, R::ZERO),
                         Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
@@ -252,8 +241,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                     dx * dx + dy * dy >= d2
                 });
                 if clear {
-                    self.b.x[i] = x;
-                    self.b.y[i] = y;
+                    self.b.pos[i] = [x, y];
                     placed = true;
                     break;
                 }
@@ -268,18 +256,17 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let scale = (theta / (R::TWO * self.scene.mass)).sqrt();
         let f = self.free;
         for i in 0..f {
-            self.b.vx[i] = scale * rng.normal::<R>();
-            self.b.vy[i] = scale * rng.normal::<R>();
+            let vx = scale * rng.normal::<R>();
+            self.b.vel[i] = [vx, scale * rng.normal::<R>()];
         }
         if f > 0 {
             let inv = R::ONE / R::from_u32(f as u32);
-            let mx = self.b.vx[..f].iter().fold(R::ZERO, |s, &v| s + v) * inv;
-            let my = self.b.vy[..f].iter().fold(R::ZERO, |s, &v| s + v) * inv;
-            for v in self.b.vx[..f].iter_mut() {
-                *v -= mx;
-            }
-            for v in self.b.vy[..f].iter_mut() {
-                *v -= my;
+            let [mx, my] = self.b.vel[..f]
+                .iter()
+                .fold([R::ZERO; 2], |[sx, sy], &[vx, vy]| [sx + vx, sy + vy]);
+            let (mx, my) = (mx * inv, my * inv);
+            for v in self.b.vel[..f].iter_mut() {
+                *v = [v[0] - mx, v[1] - my];
             }
         }
         Ok(())
@@ -331,10 +318,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             let first = self.free + w * nw;
             for k in 0..nw {
                 let i = first + k;
-                self.b.x[i] = wrap(R::from_u32(k as u32) * spacing + shift, lx);
-                self.b.y[i] = y;
-                self.b.vx[i] = wall.u;
-                self.b.vy[i] = R::ZERO;
+                self.b.pos[i] = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
+                self.b.vel[i] = [wall.u, R::ZERO];
             }
         }
     }
@@ -365,15 +350,14 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let new = 1 - self.clock.list as usize;
         let b = &mut self.b;
         self.grid.bin(
-            &b.x[..n],
-            &b.y[..n],
+            &b.pos[..n],
             &mut b.cell_of[..n],
             &mut b.cell_items[..n],
             b.cell_start,
         );
         let (new_start, old_start) = split_pair(&mut b.row_start, new);
         let (new_partner, old_partner) = split_pair(&mut b.partner, new);
-        let (x, y, items, starts) = (&b.x[..n], &b.y[..n], &b.cell_items[..n], &*b.cell_start);
+        let (pos, items, starts) = (&b.pos[..n], &b.cell_items[..n], &*b.cell_start);
         let (grid, free, per_row) = (&self.grid, self.free, self.per_row);
         match self.scene.boundary {
             Boundary::Walls(_) => Search {
@@ -384,7 +368,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 free,
                 per_row,
             }
-            .build(x, y, items, starts, new_start, new_partner),
+            .build(pos, items, starts, new_start, new_partner),
             Boundary::LeesEdwards { .. } => Search {
                 grid,
                 images: le,
@@ -393,7 +377,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 free,
                 per_row,
             }
-            .build(x, y, items, starts, new_start, new_partner),
+            .build(pos, items, starts, new_start, new_partner),
         }?;
         if M::ROTATION {
             let (new_hist, old_hist) = split_pair(&mut b.history, new);
@@ -433,7 +417,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         for i in 0..n {
             for q in start[i] as usize..start[i + 1] as usize {
                 let j = partner[q] as usize;
-                let (dx, dy) = (self.b.x[i] - self.b.x[j], self.b.y[i] - self.b.y[j]);
+                let ([xi, yi], [xj, yj]) = (self.b.pos[i], self.b.pos[j]);
+                let (dx, dy) = (xi - xj, yi - yj);
                 let (dx, dy, _) = match self.scene.boundary {
                     Boundary::Walls(_) => periodic.image(dx, dy, R::ZERO),
                     Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
@@ -458,13 +443,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let walls = matches!(self.scene.boundary, Boundary::Walls(_));
         let f = self.free;
         let b = &self.b;
-        for (i, (((&x, &y), &vx), &vy)) in b.x[..f]
-            .iter()
-            .zip(&b.y[..f])
-            .zip(&b.vx[..f])
-            .zip(&b.vy[..f])
-            .enumerate()
-        {
+        for (i, (&[x, y], &[vx, vy])) in b.pos[..f].iter().zip(&b.vel[..f]).enumerate() {
             if !(x.is_finite() && y.is_finite() && vx.is_finite() && vy.is_finite()) {
                 return Err(StepError::NonFinite { particle: i });
             }
@@ -495,16 +474,12 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             },
         };
         let mut d = Discs {
-            x: &mut b.x[..n],
-            y: &mut b.y[..n],
-            vx: &mut b.vx[..n],
-            vy: &mut b.vy[..n],
+            pos: &mut b.pos[..n],
+            vel: &mut b.vel[..n],
+            force: &mut b.force[..n],
+            force_prev: &mut b.force_prev[..n],
             spin: &mut b.spin[..rot],
-            fx: &mut b.fx[..n],
-            fy: &mut b.fy[..n],
             torque: &mut b.torque[..rot],
-            fx_prev: &mut b.fx_prev[..n],
-            fy_prev: &mut b.fy_prev[..n],
             torque_prev: &mut b.torque_prev[..rot],
         };
         let (law, dt, free) = (&self.law, self.scene.dt, self.free);
@@ -523,9 +498,10 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let nw = self.wall_discs;
         for w in 0..2 {
             let discs = self.free + w * nw..self.free + (w + 1) * nw;
-            self.clock.walls[w].f_ex = self.b.fx[discs.clone()].iter().fold(R::ZERO, |s, &f| s + f);
-            self.b.fx[discs.clone()].fill(R::ZERO);
-            self.b.fy[discs.clone()].fill(R::ZERO);
+            self.clock.walls[w].f_ex = self.b.force[discs.clone()]
+                .iter()
+                .fold(R::ZERO, |s, f| s + f[0]);
+            self.b.force[discs.clone()].fill([R::ZERO; 2]);
             if M::ROTATION {
                 self.b.torque[discs].fill(R::ZERO);
             }
@@ -623,16 +599,12 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let periodic = self.periodic_x();
         let b = &mut self.b;
         let mut d = Discs {
-            x: &mut b.x[..n],
-            y: &mut b.y[..n],
-            vx: &mut b.vx[..n],
-            vy: &mut b.vy[..n],
+            pos: &mut b.pos[..n],
+            vel: &mut b.vel[..n],
+            force: &mut b.force[..n],
+            force_prev: &mut b.force_prev[..n],
             spin: &mut b.spin[..rot],
-            fx: &mut b.fx[..n],
-            fy: &mut b.fy[..n],
             torque: &mut b.torque[..rot],
-            fx_prev: &mut b.fx_prev[..n],
-            fy_prev: &mut b.fy_prev[..n],
             torque_prev: &mut b.torque_prev[..rot],
         };
         let coefficients = (dt, dt / m, dt / inertia);

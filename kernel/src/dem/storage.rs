@@ -32,7 +32,7 @@ pub struct StorageSize {
     pub indices: usize,
 }
 
-/// Per-particle real arrays of every model: x, y, vx, vy, fx, fy and the previous fx, fy.
+/// Per-particle reals of every model: position, velocity, force and previous force (2 each).
 const TRANSLATIONAL_ARRAYS: usize = 8;
 /// Per-particle real arrays of rotating models: spin, torque, previous torque.
 const ROTATIONAL_ARRAYS: usize = 3;
@@ -126,17 +126,16 @@ impl core::fmt::Display for CapacityError {
     }
 }
 
-/// The simulation's arrays, carved from the caller's buffers.
+/// The simulation's arrays, carved from the caller's buffers. Vectors are stored as `[x, y]`
+/// pairs, one array per quantity: a disc's x and y are used together everywhere, and the pair
+/// keeps the hot loop's number of array pointers low (x86-64 has 16 registers) and lets both
+/// components be computed as one SSE2 operation.
 #[derive(Debug)]
 pub struct Buffers<'a, R> {
-    pub(crate) x: &'a mut [R],
-    pub(crate) y: &'a mut [R],
-    pub(crate) vx: &'a mut [R],
-    pub(crate) vy: &'a mut [R],
-    pub(crate) fx: &'a mut [R],
-    pub(crate) fy: &'a mut [R],
-    pub(crate) fx_prev: &'a mut [R],
-    pub(crate) fy_prev: &'a mut [R],
+    pub(crate) pos: &'a mut [[R; 2]],
+    pub(crate) vel: &'a mut [[R; 2]],
+    pub(crate) force: &'a mut [[R; 2]],
+    pub(crate) force_prev: &'a mut [[R; 2]],
     pub(crate) spin: &'a mut [R],
     pub(crate) torque: &'a mut [R],
     pub(crate) torque_prev: &'a mut [R],
@@ -154,6 +153,10 @@ fn take<'a, T>(rest: &mut &'a mut [T], n: usize) -> &'a mut [T] {
     let (head, tail) = all.split_at_mut(n);
     *rest = tail;
     head
+}
+
+fn take_pairs<'a, T>(rest: &mut &'a mut [T], n: usize) -> &'a mut [[T; 2]] {
+    take(rest, 2 * n).as_chunks_mut::<2>().0
 }
 
 impl<'a, R: Real> Buffers<'a, R> {
@@ -184,14 +187,10 @@ impl<'a, R: Real> Buffers<'a, R> {
         let r = &mut reals;
         let i = &mut indices;
         Ok(Self {
-            x: take(r, n),
-            y: take(r, n),
-            vx: take(r, n),
-            vy: take(r, n),
-            fx: take(r, n),
-            fy: take(r, n),
-            fx_prev: take(r, n),
-            fy_prev: take(r, n),
+            pos: take_pairs(r, n),
+            vel: take_pairs(r, n),
+            force: take_pairs(r, n),
+            force_prev: take_pairs(r, n),
             spin: take(r, nr),
             torque: take(r, nr),
             torque_prev: take(r, nr),
