@@ -36,7 +36,7 @@ fn golden_hash<M: Model>(integrator: Integrator, lees_edwards: bool) -> u64 {
 fn frictional_ab2_walls() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::AdamsBashforth2, false),
-        0x9d40_38a7_8bfb_df7e
+        0xe40e_e911_03a0_2efa
     );
 }
 
@@ -44,7 +44,7 @@ fn frictional_ab2_walls() {
 fn frictional_vv_lees_edwards() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::VelocityVerlet, true),
-        0x4865_eee7_dbc9_e1d3
+        0x176a_f2ad_f553_07d7
     );
 }
 
@@ -52,6 +52,6 @@ fn frictional_vv_lees_edwards() {
 fn smooth_ab2_walls() {
     assert_eq!(
         golden_hash::<Smooth>(Integrator::AdamsBashforth2, false),
-        0x701d_4ff5_244e_a544
+        0x34e9_8bbe_aeb7_a390
     );
 }

@@ -5,7 +5,7 @@
 //! force, torque or history would show in the relative velocity or the spins.
 
 use granshear_kernel::dem::{Boundary, Frictional, Scene, Sim, WallParams};
-use granshear_tests::{periodic_box, storage_for};
+use granshear_tests::{periodic_box, slot, storage_for};
 
 /// Relative position, relative velocity and both spins of discs 0 and 1 (minimum image,
 /// computed independently of the kernel's image code).
@@ -13,9 +13,10 @@ fn relative(sim: &Sim<'_, f64, Frictional>, du_image: f64) -> [f64; 6] {
     let p = sim.particles();
     let (w, h) = (sim.scene().width, sim.scene().height);
     let off = sim.clock().seam_offset;
-    let mut dx = p.pos[0][0] - p.pos[1][0];
-    let mut dy = p.pos[0][1] - p.pos[1][1];
-    let mut dvx = p.vel[0][0] - p.vel[1][0];
+    let (a, b) = (slot(&p, 0), slot(&p, 1));
+    let mut dx = p.pos[a][0] - p.pos[b][0];
+    let mut dy = p.pos[a][1] - p.pos[b][1];
+    let mut dvx = p.vel[a][0] - p.vel[b][0];
     if dy > h / 2.0 {
         dy -= h;
         dx -= off;
@@ -26,7 +27,7 @@ fn relative(sim: &Sim<'_, f64, Frictional>, du_image: f64) -> [f64; 6] {
         dvx += du_image;
     }
     dx -= w * (dx / w).round();
-    [dx, dy, dvx, p.vel[0][1] - p.vel[1][1], p.spin[0], p.spin[1]]
+    [dx, dy, dvx, p.vel[a][1] - p.vel[b][1], p.spin[a], p.spin[b]]
 }
 
 /// Runs the pair placed at `a` and `a + d` for 80 steps and returns its relative trajectory.

@@ -34,3 +34,11 @@ pub fn periodic_box(l: f64, n: usize) -> Scene<f64> {
     s.boundary = granshear_kernel::dem::Boundary::LeesEdwards { speed: 0.0 };
     s
 }
+
+/// The storage slot of the disc with identity `id` (the kernel keeps discs in cell order).
+pub fn slot(view: &granshear_kernel::dem::sim::ParticleView<'_, f64>, id: u32) -> usize {
+    view.id
+        .iter()
+        .position(|&k| k == id)
+        .expect("no disc with that identity")
+}

@@ -4,7 +4,7 @@
 
 use granshear_kernel::collision::normal::NormalContact;
 use granshear_kernel::dem::{Frictional, Integrator, Sim};
-use granshear_tests::{periodic_box, storage_for};
+use granshear_tests::{periodic_box, slot, storage_for};
 
 /// The restitution of a head-on collision at relative speed 1, the contact starting a fraction
 /// `phase` of a step after a step boundary.
@@ -29,7 +29,7 @@ fn measured_e(integrator: Integrator, steps_per_tc: f64, phase: f64) -> f64 {
         }
     }
     let p = sim.particles();
-    p.vel[1][0] - p.vel[0][0]
+    p.vel[slot(&p, 1)][0] - p.vel[slot(&p, 0)][0]
 }
 
 /// The largest error in e over 16 contact phases within a step.

@@ -53,12 +53,12 @@ impl core::fmt::Display for SetupError {
 pub enum StepError {
     /// A capacity overflowed (neighbours per particle).
     Capacity(CapacityError),
-    /// A disc's position or velocity became NaN or infinite (storage index).
+    /// A disc's position or velocity became NaN or infinite (its identity).
     NonFinite {
         /// The disc.
         particle: usize,
     },
-    /// A disc left the region between the walls (storage index).
+    /// A disc left the region between the walls (its identity).
     Escaped {
         /// The disc.
         particle: usize,

@@ -100,28 +100,41 @@ pub(crate) struct ListRef<'s, R> {
 }
 
 /// Copies the history of every pair of `old` that is also in `new` (rows are short, so a linear
-/// search of the old row is cheapest); new pairs start with zero history.
+/// search of the old row is cheapest); new pairs start with zero history. The discs were
+/// reordered between the lists: new index k was old index `order[k]`.
 pub(crate) fn carry_history<R: Real>(
     old: &ListRef<'_, R>,
-    rows: usize,
+    order: &[u32],
     new_start: &[u32],
     new_partner: &[u32],
     new_history: &mut [R],
 ) {
-    for i in 0..rows {
-        let old_row = old.start[i] as usize..old.start[i + 1] as usize;
+    for (i, &o) in order.iter().enumerate() {
+        let o = o as usize;
+        let old_row = old.start[o] as usize..old.start[o + 1] as usize;
         let old_partners = &old.partner[old_row.clone()];
         let old_hist = &old.history[old_row];
         let new_row = new_start[i] as usize..new_start[i + 1] as usize;
-        for (p, h) in new_partner[new_row.clone()]
+        for (&p, h) in new_partner[new_row.clone()]
             .iter()
             .zip(new_history[new_row].iter_mut())
         {
+            let was = order[p as usize];
             *h = old_partners
                 .iter()
-                .position(|q| q == p)
+                .position(|&q| q == was)
                 .and_then(|k| old_hist.get(k).copied())
                 .unwrap_or(R::ZERO);
         }
     }
+}
+
+/// Reorders the first `order.len()` entries of `a` so that new entry k is old entry `order[k]`,
+/// through `scratch` (at least as long).
+pub(crate) fn gather<T: Copy>(a: &mut [T], scratch: &mut [T], order: &[u32]) {
+    let m = order.len();
+    for (s, &o) in scratch[..m].iter_mut().zip(order) {
+        *s = a[o as usize];
+    }
+    a[..m].copy_from_slice(&scratch[..m]);
 }

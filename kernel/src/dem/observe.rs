@@ -188,8 +188,8 @@ impl<'a, R: Real> ProfileSums<'a, R> {
     }
 }
 
-/// FNV-1a over the bits of every disc's position, velocity and spin, the walls and the clock:
-/// the golden hash. Equal hashes mean bit-identical states.
+/// FNV-1a over every disc's identity and the bits of its position, velocity and spin (in
+/// storage order), the walls and the clock: the golden hash. Equal hashes mean bit-identical states.
 pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> u64 {
     let mut h = 0xcbf2_9ce4_8422_2325u64;
     let mut eat = |x: u64| {
@@ -199,6 +199,9 @@ pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> u64 {
         }
     };
     let p = sim.particles();
+    for &id in p.id {
+        eat(u64::from(id));
+    }
     for a in [p.pos, p.vel] {
         for &[x, y] in a {
             eat(x.to_bits_u64());

@@ -16,7 +16,7 @@ use super::error::{InitError, SetupError, StepError};
 use super::forces::{sweep, Rows, Sweep};
 use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
-use super::neighbours::{carry_history, ListRef, Search};
+use super::neighbours::{carry_history, gather, ListRef, Search};
 use super::params::ContactLaw;
 use super::scene::{Integrator, Scene};
 use super::storage::{Buffers, Capacity, CapacityError};
@@ -75,9 +75,13 @@ pub struct Sim<'a, R: Real, M: Model> {
     model: PhantomData<M>,
 }
 
-/// Read access to the discs (all slices of length N: free particles only).
+/// Read access to the discs (all slices of length N: free particles only), in storage order.
+/// The storage order changes at every neighbour-list rebuild (the discs are kept in cell
+/// order); `id` is each disc's permanent identity (its index at creation).
 #[derive(Clone, Copy, Debug)]
 pub struct ParticleView<'s, R> {
+    /// Identity of the disc in each storage slot.
+    pub id: &'s [u32],
     /// Positions [x, y], x in [0, W).
     pub pos: &'s [[R; 2]],
     /// Velocities [vx, vy].
@@ -155,6 +159,9 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 a[..n].fill(R::ZERO);
             }
         }
+        for (k, id) in self.b.id[..n].iter_mut().enumerate() {
+            *id = k as u32;
+        }
         self.clock = Clock::default();
         self.place_walls();
     }
@@ -173,18 +180,21 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     pub fn particles(&self) -> ParticleView<'_, R> {
         let f = self.free;
         ParticleView {
+            id: &self.b.id[..f],
             pos: &self.b.pos[..f],
             vel: &self.b.vel[..f],
             spin: if M::ROTATION { &self.b.spin[..f] } else { &[] },
         }
     }
 
-    /// Sets free disc `i` (ignored if i >= N; the spin is ignored by non-rotating models).
-    /// x is wrapped into [0, W). Invalidates the neighbour list and the stored forces.
-    pub fn set_particle(&mut self, i: usize, pos: (R, R), vel: (R, R), spin: R) {
-        if i >= self.free {
+    /// Sets the free disc with identity `id` (ignored if there is none; the spin is ignored by
+    /// non-rotating models). x is wrapped into [0, W). Invalidates the neighbour list and the
+    /// stored forces.
+    pub fn set_particle(&mut self, id: usize, pos: (R, R), vel: (R, R), spin: R) {
+        let f = self.free;
+        let Some(i) = self.b.id[..f].iter().position(|&k| k as usize == id) else {
             return;
-        }
+        };
         let lx = self.scene.width;
         self.b.pos[i] = [pos.0 - lx * (pos.0 / lx).floor(), pos.1];
         self.b.vel[i] = [vel.0, vel.1];
@@ -334,8 +344,10 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         -p.gamma * (u - target) + self.clock.walls[w].f_ex / mass
     }
 
-    /// Rebuilds the neighbour list if the skin may have been crossed (or none exists). On
-    /// error the old list stays in force and the state is unchanged.
+    /// Rebuilds the neighbour list if the skin may have been crossed (or none exists), after
+    /// putting the free discs in cell order (neighbours then sit close in memory). On error the
+    /// discs are put back in their old order and the old list stays in force: the state is
+    /// unchanged.
     fn ensure_list(&mut self) -> Result<bool, StepError> {
         let c = &self.clock;
         // Written so that a NaN displacement forces a rebuild (which then reports it).
@@ -343,7 +355,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             return Ok(false);
         }
         self.check_discs()?;
-        let n = self.n;
+        let (n, free) = (self.n, self.free);
         let cutoff = self.scene.contact.diameter + self.scene.skin;
         let (periodic, le) = (self.periodic_x(), self.le_images());
         let had_list = self.clock.list_valid;
@@ -355,11 +367,29 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             &mut b.cell_items[..n],
             b.cell_start,
         );
+        // The new order: free discs cell by cell, wall discs where they are. `cell_of` is free
+        // after binning and holds it (new index k was old index order[k]).
+        let order = &mut b.cell_of[..n];
+        let mut k = 0;
+        for &item in b.cell_items[..n].iter() {
+            if (item as usize) < free {
+                order[k] = item;
+                k += 1;
+            }
+        }
+        for (w, o) in order.iter_mut().enumerate().skip(free) {
+            *o = w as u32;
+        }
+        reorder::<R, M>(b, false, new, n, free);
+        invert_order(b, new, n);
+        for item in b.cell_items[..n].iter_mut() {
+            *item = b.partner[new][*item as usize];
+        }
         let (new_start, old_start) = split_pair(&mut b.row_start, new);
         let (new_partner, old_partner) = split_pair(&mut b.partner, new);
         let (pos, items, starts) = (&b.pos[..n], &b.cell_items[..n], &*b.cell_start);
-        let (grid, free, per_row) = (&self.grid, self.free, self.per_row);
-        match self.scene.boundary {
+        let (grid, per_row) = (&self.grid, self.per_row);
+        let built = match self.scene.boundary {
             Boundary::Walls(_) => Search {
                 grid,
                 images: periodic,
@@ -378,7 +408,19 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 per_row,
             }
             .build(pos, items, starts, new_start, new_partner),
-        }?;
+        };
+        if let Err(e) = built {
+            // Undo the reordering: gather with the inverse order.
+            invert_order(b, new, n);
+            reorder::<R, M>(b, true, new, n, free);
+            return Err(StepError::Capacity(match e {
+                CapacityError::Neighbours { particle, capacity } => CapacityError::Neighbours {
+                    particle: b.id.get(particle).map_or(particle, |&id| id as usize),
+                    capacity,
+                },
+                other => other,
+            }));
+        }
         if M::ROTATION {
             let (new_hist, old_hist) = split_pair(&mut b.history, new);
             if had_list {
@@ -387,7 +429,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                     partner: old_partner,
                     history: old_hist,
                 };
-                carry_history(&old, n, new_start, new_partner, new_hist);
+                carry_history(&old, &b.cell_of[..n], new_start, new_partner, new_hist);
             } else {
                 let pairs = new_start[n] as usize;
                 new_hist[..pairs].fill(R::ZERO);
@@ -444,11 +486,12 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let f = self.free;
         let b = &self.b;
         for (i, (&[x, y], &[vx, vy])) in b.pos[..f].iter().zip(&b.vel[..f]).enumerate() {
+            let particle = b.id[i] as usize;
             if !(x.is_finite() && y.is_finite() && vx.is_finite() && vy.is_finite()) {
-                return Err(StepError::NonFinite { particle: i });
+                return Err(StepError::NonFinite { particle });
             }
             if walls && !(y > -half && y < half) {
-                return Err(StepError::Escaped { particle: i });
+                return Err(StepError::Escaped { particle });
             }
         }
         Ok(())
@@ -655,6 +698,58 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         self.clock.displacement += max_move;
         self.clock.time += self.scene.dt;
         self.clock.steps += 1;
+    }
+}
+
+/// Reorders the free discs (identity, position, velocity, previous force, spin, previous torque)
+/// so that new disc k is old disc `order[k]`, the order being in `cell_of` or, with `inverse`,
+/// in the partner list `list`. The force and torque accumulators (zero between steps) and the
+/// row starts of `list` serve as scratch.
+fn reorder<R: Real, M: Model>(
+    b: &mut Buffers<'_, R>,
+    inverse: bool,
+    list: usize,
+    n: usize,
+    free: usize,
+) {
+    let Buffers {
+        id,
+        pos,
+        vel,
+        force,
+        force_prev,
+        spin,
+        torque,
+        torque_prev,
+        cell_of,
+        partner,
+        row_start,
+        ..
+    } = b;
+    let order: &[u32] = if inverse {
+        &partner[list][..n]
+    } else {
+        &cell_of[..n]
+    };
+    let order = &order[..free];
+    gather(id, row_start[list], order);
+    gather(pos, force, order);
+    gather(vel, force, order);
+    gather(force_prev, force, order);
+    force[..free].fill([R::ZERO; 2]);
+    if M::ROTATION {
+        gather(spin, torque, order);
+        gather(torque_prev, torque, order);
+        torque[..free].fill(R::ZERO);
+    }
+}
+
+/// Writes the inverse of the order in `cell_of` (new k = old order[k]) into partner list `list`:
+/// inverse[old] = new.
+fn invert_order<R>(b: &mut Buffers<'_, R>, list: usize, n: usize) {
+    let inverse = &mut b.partner[list];
+    for (k, &o) in b.cell_of[..n].iter().enumerate() {
+        inverse[o as usize] = k as u32;
     }
 }
 

@@ -54,11 +54,22 @@ impl Capacity {
 
     /// The buffer sizes this capacity needs for model `M`.
     pub fn storage<M: Model>(&self) -> StorageSize {
+        // The neighbour-list rebuild uses a pair list as scratch of length n.
+        let neighbours = self.neighbours.max(1);
+        let this = Self {
+            neighbours,
+            ..*self
+        };
+        this.storage_exact::<M>()
+    }
+
+    fn storage_exact<M: Model>(&self) -> StorageSize {
         let n = self.particles;
         let rot = if M::ROTATION { 1 } else { 0 };
         let reals = n * (TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) + rot * 2 * self.pairs();
-        // cell of each particle, cell members, cell starts, two CSR row starts, two pair lists
-        let indices = 2 * n + (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
+        // identity, cell of each particle, cell members, cell starts, two CSR row starts, two
+        // pair lists
+        let indices = 3 * n + (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
         StorageSize { reals, indices }
     }
 }
@@ -83,7 +94,8 @@ pub enum CapacityError {
     },
     /// A particle has more neighbours within the cutoff than its neighbour-list row holds.
     Neighbours {
-        /// The particle whose row overflowed (storage index).
+        /// The particle whose row overflowed (its identity; wall discs count after the
+        /// particles).
         particle: usize,
         /// Entries per particle.
         capacity: usize,
@@ -140,6 +152,7 @@ pub struct Buffers<'a, R> {
     pub(crate) torque: &'a mut [R],
     pub(crate) torque_prev: &'a mut [R],
     pub(crate) history: [&'a mut [R]; 2],
+    pub(crate) id: &'a mut [u32],
     pub(crate) cell_of: &'a mut [u32],
     pub(crate) cell_items: &'a mut [u32],
     pub(crate) cell_start: &'a mut [u32],
@@ -195,6 +208,7 @@ impl<'a, R: Real> Buffers<'a, R> {
             torque: take(r, nr),
             torque_prev: take(r, nr),
             history: [take(r, np), take(r, np)],
+            id: take(i, n),
             cell_of: take(i, n),
             cell_items: take(i, n),
             cell_start: take(i, cap.cells + 1),
