@@ -15,6 +15,8 @@ pub enum SetupError {
     BoxTooSmall,
     /// dt does not resolve the contact: it must be below t_c / 10 (t_c = pi / b, (3.25)).
     StepTooLarge,
+    /// A checkpoint's clock does not describe a state of these buffers.
+    BadCheckpoint,
 }
 
 impl From<ParamError> for SetupError {
@@ -42,6 +44,7 @@ impl core::fmt::Display for SetupError {
                 f,
                 "dt does not resolve the contact: it must be below a tenth of the contact time"
             ),
+            Self::BadCheckpoint => write!(f, "the checkpoint's clock does not match its buffers"),
         }
     }
 }

@@ -100,6 +100,38 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         reals: &'a mut [R],
         indices: &'a mut [u32],
     ) -> Result<Self, SetupError> {
+        let (law, grid) = Self::check(scene, cap)?;
+        let mut b = Buffers::carve::<M>(cap, reals, indices)?;
+        for s in b.row_start.iter_mut() {
+            s.fill(0);
+        }
+        let mut sim = Self::assemble(scene, law, b, grid, cap, Clock::default());
+        sim.reset_state();
+        Ok(sim)
+    }
+
+    /// Continues a simulation from a checkpoint: `reals` and `indices` hold the buffers of a
+    /// `Sim` of the same scene, capacity and model (saved between steps) and `clock` its
+    /// [`Clock`]. The run then continues bit-identically: the buffers hold every disc, the
+    /// neighbour lists with their tangential histories and the previous forces the integrator
+    /// needs.
+    pub fn resume(
+        scene: &Scene<R>,
+        cap: &Capacity,
+        reals: &'a mut [R],
+        indices: &'a mut [u32],
+        clock: Clock<R>,
+    ) -> Result<Self, SetupError> {
+        let (law, grid) = Self::check(scene, cap)?;
+        let b = Buffers::carve::<M>(cap, reals, indices)?;
+        if clock.list > 1 {
+            return Err(SetupError::BadCheckpoint);
+        }
+        Ok(Self::assemble(scene, law, b, grid, cap, clock))
+    }
+
+    /// Validates the scene against the capacity; returns the law and the cell grid.
+    fn check(scene: &Scene<R>, cap: &Capacity) -> Result<(ContactLaw<R>, Grid<R>), SetupError> {
         let law = scene.validate()?;
         let n = scene.discs();
         if n > cap.particles || n > u32::MAX as usize {
@@ -120,24 +152,29 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 Grid::new(scene.width, -half, half, cutoff, true, cap.cells)?
             }
         };
-        let mut b = Buffers::carve::<M>(cap, reals, indices)?;
-        for s in b.row_start.iter_mut() {
-            s.fill(0);
-        }
-        let mut sim = Self {
+        Ok((law, grid))
+    }
+
+    fn assemble(
+        scene: &Scene<R>,
+        law: ContactLaw<R>,
+        b: Buffers<'a, R>,
+        grid: Grid<R>,
+        cap: &Capacity,
+        clock: Clock<R>,
+    ) -> Self {
+        Self {
             scene: *scene,
             law,
             b,
             grid,
             per_row: cap.neighbours,
             free: scene.particles,
-            n,
+            n: scene.discs(),
             wall_discs: scene.wall_discs(),
-            clock: Clock::default(),
+            clock,
             model: PhantomData,
-        };
-        sim.reset_state();
-        Ok(sim)
+        }
     }
 
     fn reset_state(&mut self) {
