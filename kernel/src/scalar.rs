@@ -86,6 +86,7 @@ pub trait Real:
 
     /// `true` unless NaN or infinite.
     #[inline]
+    #[allow(clippy::eq_op)] // x - x is 0 for finite x and NaN for NaN or infinity: intended
     fn is_finite(self) -> bool {
         self - self == Self::ZERO
     }

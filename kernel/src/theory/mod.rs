@@ -1,1 +1,6 @@
 //! Kinetic theory of the sheared granular gas (thesis ch. 5-9).
+//!
+//! - [`coeffs`]: the Jenkins-Richman transport functions g, p, eta, mu, kappa, lambda of table 5.1
+//!   with exact nu-derivatives, e_eff (5.35) and the dissipation chi (5.50).
+
+pub mod coeffs;
