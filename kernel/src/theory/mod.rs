@@ -4,3 +4,4 @@
 //!   with exact nu-derivatives, e_eff (5.35) and the dissipation chi (5.50).
 
 pub mod coeffs;
+pub mod stability;
