@@ -21,7 +21,7 @@ pub const MAX_BANDS: usize = 8;
 /// Bisection / golden-section iterations (2^-60 of a scan cell: far below f64 resolution).
 pub const REFINE_ITERATIONS: u32 = 60;
 /// The neutral floor relative to the rate scale `a + m + q` (see [`neutral_floor`]).
-pub const NEUTRAL_FLOOR_REL: f64 = 1e-9;
+pub const NEUTRAL_FLOOR_REL: f64 = 1e-11;
 
 /// Why a scan failed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,9 +80,13 @@ impl<R: Real> Scan<R> {
 }
 
 /// Growth rates below this count as neutral: `NEUTRAL_FLOOR_REL * (a + m + q)`, a rate scale of
-/// the problem (shear rate plus the viscous rates at unit k). The eigenvalue error near the
-/// triple zero at k -> 0 is ~ eps^(1/2) |L| k at worst (a 2x2 Jordan block perturbed at O(eps));
-/// with the grids used here (k >= 1e-4) it stays below this floor.
+/// the problem (shear rate plus the viscous rates at unit k). Near k = 0 the three slow
+/// eigenvalues crowd (a triple zero with a Jordan block at k = 0), and their rounding error grows
+/// as k falls: measured against the small-k expansion, ~4e-12 absolute at k = 1e-4 and
+/// ~1e-13 at k = 1e-3 (nu0 = 0.4, e = 0.798, rate scale 3.3), while the characteristic-polynomial
+/// residual degrades from 1e-16 to 1e-9 between k = 1e-3 and 1e-5. Scans should therefore start
+/// at k >= 1e-3, where the floor (~3e-11) sits two orders above the noise and three below the
+/// smallest long-wave growth D k^2 of interest.
 pub fn neutral_floor<R: Real>(c: &Coefficients<R>) -> R {
     R::from_f64(NEUTRAL_FLOOR_REL) * (c.a + c.m + c.q)
 }

@@ -17,6 +17,7 @@ pub mod channel;
 pub mod complex;
 pub mod dispersion;
 pub mod eigen;
+pub mod kelvin;
 pub mod operator;
 
 pub use complex::{Cx, Mat4, Vec4};

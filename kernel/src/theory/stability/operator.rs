@@ -154,6 +154,8 @@ pub enum Variant {
 pub struct Coefficients<R> {
     /// nu0.
     pub nu0: R,
+    /// theta0.
+    pub theta0: R,
     /// Shear rate a.
     pub a: R,
     /// tau0 = P_xy^0.
@@ -222,6 +224,7 @@ impl<R: Real> Coefficients<R> {
         };
         Self {
             nu0,
+            theta0: th,
             a,
             tau0: b.tau0,
             p_nu: th * t.p.d,
