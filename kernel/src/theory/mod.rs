@@ -2,5 +2,8 @@
 //!
 //! - [`coeffs`]: the Jenkins-Richman transport functions g, p, eta, mu, kappa, lambda of table 5.1
 //!   with exact nu-derivatives, e_eff (5.35) and the dissipation chi (5.50).
+//! - [`uniform`]: uniform simple shear (7.1) and the Bagnold relation (9.10)-(9.11), corrected.
 
 pub mod coeffs;
+pub mod steady;
+pub mod uniform;
