@@ -7,11 +7,11 @@ use granshear_kernel::theory::stability::dispersion::{
 };
 use granshear_kernel::theory::stability::kelvin::{shearing_mode, KelvinError, KelvinSample};
 use granshear_kernel::theory::stability::{
-    complex::mat_mul, Coefficients, Cx, Mat4, UniformShear, Variant,
+    complex::mat_mul, BaseState, Coefficients, Cx, Mat4, Variant,
 };
 
 fn coeffs(nu0: f64, e: f64, theta0: f64, v: Variant) -> Coefficients<f64> {
-    Coefficients::new(&UniformShear::new(nu0, e, theta0).unwrap(), v)
+    Coefficients::new(&BaseState::new(nu0, e, theta0).unwrap(), v)
 }
 
 #[test]

@@ -9,21 +9,21 @@
 use granshear_kernel::theory::coeffs::Coefficients as Jr;
 use granshear_kernel::theory::stability::dispersion::spectrum;
 use granshear_kernel::theory::stability::eigen::char_poly;
-use granshear_kernel::theory::stability::{Coefficients, Cx, Mat4, UniformShear, Variant};
+use granshear_kernel::theory::stability::{BaseState, Coefficients, Cx, Mat4, Variant};
 use granshear_kernel::Real;
 
 const NU0: f64 = 0.12;
 const E: f64 = 0.798;
 
-fn coeffs(nu0: f64, e: f64, theta0: f64) -> (UniformShear<f64>, Coefficients<f64>) {
-    let b = UniformShear::new(nu0, e, theta0).unwrap();
+fn coeffs(nu0: f64, e: f64, theta0: f64) -> (BaseState<f64>, Coefficients<f64>) {
+    let b = BaseState::new(nu0, e, theta0).unwrap();
     (b, Coefficients::new(&b, Variant::Derived))
 }
 
 /// The state (nu, u_x, u_y, theta) and its x, y derivatives at a point, for the field
 /// X0 + eps Re[xh exp(i (kx x + ky y))], X0 = (nu0, a y, 0, theta0).
 struct Field {
-    b: UniformShear<f64>,
+    b: BaseState<f64>,
     kx: f64,
     ky: f64,
     eps: f64,
@@ -108,7 +108,7 @@ impl Field {
 
 /// L by numerical linearisation of the nonlinear equations at height y, at the x where the
 /// mode's phase is zero (so the two amplitudes X_hat and -i X_hat give Re and Im of L X_hat).
-fn numerical_l(b: UniformShear<f64>, kx: f64, ky: f64, y: f64) -> Mat4<f64> {
+fn numerical_l(b: BaseState<f64>, kx: f64, ky: f64, y: f64) -> Mat4<f64> {
     let x0 = if y == 0.0 { 0.0 } else { -ky * y / kx };
     let jr = Jr::new(b.e).unwrap();
     let kmax = kx.abs().max(ky.abs()).max(1e-3);

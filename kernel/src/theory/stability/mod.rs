@@ -22,4 +22,4 @@ pub mod operator;
 
 pub use complex::{Cx, Mat4, Vec4};
 pub use eigen::{eigenvalues, EigenError, Spectrum};
-pub use operator::{BaseError, Coefficients, UniformShear, Variant};
+pub use operator::{BaseError, BaseState, Coefficients, Variant};

@@ -39,6 +39,7 @@
 use super::complex::{Cx, Mat4};
 use crate::scalar::Real;
 use crate::theory::coeffs::{self, CLOSE_PACKING};
+use crate::theory::uniform;
 use core::fmt;
 
 /// Why a base state was rejected.
@@ -66,9 +67,12 @@ impl fmt::Display for BaseError {
     }
 }
 
-/// The uniform shear state (thesis (7.1)).
+/// The uniform shear state (thesis (7.1)) with the transport functions L needs.
+///
+/// The shear rate and stress come from [`uniform::UniformShear::from_temperature`] (the one place
+/// the balance (7.1) is coded); this adds validation and the nu-derivatives at nu0.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct UniformShear<R> {
+pub struct BaseState<R> {
     /// Area fraction nu0.
     pub nu0: R,
     /// Restitution coefficient in use (bare or e_eff).
@@ -81,35 +85,23 @@ pub struct UniformShear<R> {
     pub tau0: R,
     /// The transport functions at nu0, with their nu-derivatives.
     pub transport: coeffs::Transport<R>,
+    /// The uniform state as [`uniform`] computes it.
+    pub uniform: uniform::UniformShear<R>,
+    jr: coeffs::Coefficients<R>,
 }
 
-impl<R: Real> UniformShear<R> {
-    /// The uniform state of area fraction `nu0`, restitution `e` (bare or e_eff) and
-    /// temperature `theta0`, with the Jenkins-Richman functions of [`coeffs`].
+impl<R: Real> BaseState<R> {
+    /// The uniform state of area fraction `nu0` in (0, close packing], restitution `e` in
+    /// [0, 1] (bare or e_eff) and temperature `theta0` > 0.
     pub fn new(nu0: R, e: R, theta0: R) -> Result<Self, BaseError> {
-        let c = coeffs::Coefficients::new(e).map_err(|_| BaseError::Restitution)?;
+        let jr = coeffs::Coefficients::new(e).map_err(|_| BaseError::Restitution)?;
         if !(nu0 > R::ZERO && nu0 <= R::from_f64(CLOSE_PACKING)) {
             return Err(BaseError::Density);
-        }
-        Self::from_transport(nu0, e, theta0, c.at(nu0))
-    }
-
-    /// The uniform state from given transport values; checks every input.
-    pub fn from_transport(
-        nu0: R,
-        e: R,
-        theta0: R,
-        t: coeffs::Transport<R>,
-    ) -> Result<Self, BaseError> {
-        if !(nu0 > R::ZERO && nu0 < R::ONE) {
-            return Err(BaseError::Density);
-        }
-        if !(e >= R::ZERO && e <= R::ONE) {
-            return Err(BaseError::Restitution);
         }
         if !(theta0 > R::ZERO && theta0.is_finite()) {
             return Err(BaseError::Temperature);
         }
+        let t = jr.at(nu0);
         let all = [
             t.p.v, t.p.d, t.eta.v, t.eta.d, t.mu.v, t.mu.d, t.kappa.v, t.lambda.v,
         ];
@@ -117,24 +109,28 @@ impl<R: Real> UniformShear<R> {
         if !all.iter().all(|v| v.is_finite()) || !mu_positive {
             return Err(BaseError::Transport);
         }
-        let a = (R::TWO * (R::ONE - e) * t.eta.v * theta0 / t.mu.v).sqrt();
-        let tau0 = -t.mu.v * theta0.sqrt() * a * R::HALF;
+        let u = uniform::UniformShear::from_temperature(&jr, nu0, theta0);
         Ok(Self {
             nu0,
             e,
             theta0,
-            a,
-            tau0,
+            a: u.shear_rate,
+            tau0: u.tau,
             transport: t,
+            uniform: u,
+            jr,
         })
     }
 
-    /// Net energy source of the base state, heating - loss (zero up to rounding: a check).
+    /// Net energy source of the base state, viscous heating - dissipation (zero up to
+    /// rounding: a check).
     pub fn energy_imbalance(&self) -> R {
-        let t = &self.transport;
-        let heat = t.mu.v * self.theta0.sqrt() * self.a * self.a * R::HALF;
-        let loss = (R::ONE - self.e) * t.eta.v * self.theta0 * self.theta0.sqrt();
-        heat - loss
+        self.uniform.energy_residual(&self.jr)
+    }
+
+    /// The transport functions for this `e`.
+    pub fn jenkins_richman(&self) -> &coeffs::Coefficients<R> {
+        &self.jr
     }
 }
 
@@ -190,7 +186,7 @@ pub struct Coefficients<R> {
 
 impl<R: Real> Coefficients<R> {
     /// The coefficients of `variant` for the base state `b`.
-    pub fn new(b: &UniformShear<R>, variant: Variant) -> Self {
+    pub fn new(b: &BaseState<R>, variant: Variant) -> Self {
         let t = &b.transport;
         let (nu0, e, th, a) = (b.nu0, b.e, b.theta0, b.a);
         let sq = th.sqrt();
