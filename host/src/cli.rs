@@ -13,12 +13,18 @@ pub struct Cli {
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
+    /// channel heights.
+    Stability(crate::stability::StabilityArgs),
+}
 
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
         None => Err("no default job yet".into()),
-        Some(command) => match command {},
+        Some(command) => match command {
+            Command::Stability(args) => crate::stability::run(args),
+        },
     }
 }

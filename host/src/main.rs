@@ -1,6 +1,11 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
 mod cli;
+mod output {
+    //! Output helpers (CSV, plots).
+    pub mod heatmap;
+}
+mod stability;
 
 use clap::Parser;
 

@@ -1,0 +1,1037 @@
+//! `granshear stability ...`: linear stability of uniform shear (thesis ch. 7, issue 6).
+//!
+//! Each subcommand evaluates the kernel's [`granshear_kernel::theory::stability`] on a grid,
+//! writes a CSV and an SVG plot into `--out`, and prints a summary. Maps run on threads: the grid
+//! is cut into contiguous chunks, one per thread, and every cell is computed independently, so
+//! the output is bit-identical for any thread count.
+//!
+//! Growth rates are reported raw (at the given theta0) and divided by the shear rate a: since
+//! every rate scales as theta0^(1/2) (as does a), sigma / a depends on (k, nu0, e) only.
+
+use crate::output::heatmap::{self, ColourMap, Heatmap};
+use clap::{Args, Subcommand, ValueEnum};
+use granshear_kernel::solve::ode::OdeOptions;
+use granshear_kernel::theory::stability::channel::{channel_modes, critical_height};
+use granshear_kernel::theory::stability::dispersion::{
+    growth, most_unstable, spectrum, unstable_bands, Bands, Scan,
+};
+use granshear_kernel::theory::stability::kelvin::{shearing_mode, KelvinSample};
+use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// `granshear stability`: which analysis.
+#[derive(Debug, Args)]
+pub struct StabilityArgs {
+    /// The analysis to run.
+    #[command(subcommand)]
+    pub command: StabilityCommand,
+}
+
+/// The stability analyses.
+#[derive(Debug, Subcommand)]
+pub enum StabilityCommand {
+    /// Dispersion relation of the four modes against k_y (figs. 7.1-7.2).
+    Dispersion(DispersionArgs),
+    /// Largest growth rate over (e, k_y) at fixed nu0, and the unstable band (fig. 7.3).
+    BandE(BandEArgs),
+    /// Largest growth rate over (nu0, k_y) at fixed e, and the unstable band (fig. 7.4).
+    BandNu(BandNuArgs),
+    /// Largest growth rate over the (e, nu0) plane at fixed k_y (fig. 7.5).
+    Map(MapArgs),
+    /// Shearing (Kelvin) modes: amplification over the (k_x0, k_y0) plane at several strains (fig. 7.6).
+    Kelvin(KelvinArgs),
+    /// Critical channel height against e (sec. 7.4), compared with the DEM's Delta.
+    Channel(ChannelArgs),
+}
+
+/// Which matrix L to use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum VariantArg {
+    /// L derived from the equations (docs/stability.md).
+    #[default]
+    Derived,
+    /// L as printed in the thesis (table 7.2), errors included, for comparison.
+    Printed,
+}
+
+impl VariantArg {
+    fn kernel(self) -> Variant {
+        match self {
+            VariantArg::Derived => Variant::Derived,
+            VariantArg::Printed => Variant::Printed,
+        }
+    }
+    fn name(self) -> &'static str {
+        match self {
+            VariantArg::Derived => "derived",
+            VariantArg::Printed => "printed",
+        }
+    }
+}
+
+/// Options shared by every stability subcommand.
+#[derive(Debug, Clone, Args)]
+pub struct Common {
+    /// Base temperature theta0 = <|c - u|^2> (rates scale as theta0^(1/2)).
+    #[arg(long, default_value_t = 1.0)]
+    pub theta0: f64,
+    /// Which operator: the derived one or the thesis's printed one.
+    #[arg(long, value_enum, default_value_t = VariantArg::Derived)]
+    pub variant: VariantArg,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "out/stability")]
+    pub out: PathBuf,
+    /// Worker threads for maps (0: all available cores).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+}
+
+/// `stability dispersion`.
+#[derive(Debug, Args)]
+pub struct DispersionArgs {
+    /// Area fraction of the uniform state.
+    #[arg(long, default_value_t = 0.12)]
+    pub nu0: f64,
+    /// Restitution coefficient in use (0.798 = e_eff of the thesis).
+    #[arg(long, default_value_t = 0.798)]
+    pub e: f64,
+    /// Streamwise wavenumber k_x (0: exact normal modes; otherwise frozen eigenvalues).
+    #[arg(long, default_value_t = 0.0)]
+    pub kx: f64,
+    /// Smallest k_y (>= 1e-3 keeps the slow modes above rounding noise).
+    #[arg(long, default_value_t = 1e-3)]
+    pub ky_min: f64,
+    /// Largest k_y.
+    #[arg(long, default_value_t = 2.0)]
+    pub ky_max: f64,
+    /// Number of k_y points.
+    #[arg(long, default_value_t = 400)]
+    pub points: u32,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// Grid of k_y shared by the band maps.
+#[derive(Debug, Clone, Args)]
+pub struct KyGrid {
+    /// Smallest k_y.
+    #[arg(long, default_value_t = 1e-3)]
+    pub ky_min: f64,
+    /// Largest k_y.
+    #[arg(long, default_value_t = 1.0)]
+    pub ky_max: f64,
+    /// Cells along k_y.
+    #[arg(long, default_value_t = 256)]
+    pub ny: usize,
+}
+
+/// `stability band-e`.
+#[derive(Debug, Args)]
+pub struct BandEArgs {
+    /// Area fraction.
+    #[arg(long, default_value_t = 0.12)]
+    pub nu0: f64,
+    /// Smallest e.
+    #[arg(long, default_value_t = 0.5)]
+    pub e_min: f64,
+    /// Largest e.
+    #[arg(long, default_value_t = 0.995)]
+    pub e_max: f64,
+    /// Cells along e.
+    #[arg(long, default_value_t = 256)]
+    pub nx: usize,
+    #[command(flatten)]
+    pub ky: KyGrid,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// `stability band-nu`.
+#[derive(Debug, Args)]
+pub struct BandNuArgs {
+    /// Restitution coefficient.
+    #[arg(long, default_value_t = 0.798)]
+    pub e: f64,
+    /// Smallest nu0.
+    #[arg(long, default_value_t = 0.01)]
+    pub nu_min: f64,
+    /// Largest nu0.
+    #[arg(long, default_value_t = 0.6)]
+    pub nu_max: f64,
+    /// Cells along nu0.
+    #[arg(long, default_value_t = 256)]
+    pub nx: usize,
+    #[command(flatten)]
+    pub ky: KyGrid,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// `stability map`.
+#[derive(Debug, Args)]
+pub struct MapArgs {
+    /// The fixed k_y (thesis: 0.05).
+    #[arg(long, default_value_t = 0.05)]
+    pub ky: f64,
+    /// Smallest e.
+    #[arg(long, default_value_t = 0.5)]
+    pub e_min: f64,
+    /// Largest e.
+    #[arg(long, default_value_t = 0.995)]
+    pub e_max: f64,
+    /// Smallest nu0.
+    #[arg(long, default_value_t = 0.01)]
+    pub nu_min: f64,
+    /// Largest nu0.
+    #[arg(long, default_value_t = 0.6)]
+    pub nu_max: f64,
+    /// Cells along e.
+    #[arg(long, default_value_t = 256)]
+    pub nx: usize,
+    /// Cells along nu0.
+    #[arg(long, default_value_t = 256)]
+    pub ny: usize,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// `stability kelvin`.
+#[derive(Debug, Args)]
+pub struct KelvinArgs {
+    /// Area fraction.
+    #[arg(long, default_value_t = 0.12)]
+    pub nu0: f64,
+    /// Restitution coefficient.
+    #[arg(long, default_value_t = 0.798)]
+    pub e: f64,
+    /// Largest k_x0 (the map spans [0, kx_max]; L(-k) is the conjugate of L(k)).
+    #[arg(long, default_value_t = 0.3)]
+    pub kx_max: f64,
+    /// The map spans k_y0 in [-ky_max, ky_max].
+    #[arg(long, default_value_t = 0.3)]
+    pub ky_max: f64,
+    /// Cells along k_x0.
+    #[arg(long, default_value_t = 128)]
+    pub nx: usize,
+    /// Cells along k_y0.
+    #[arg(long, default_value_t = 128)]
+    pub ny: usize,
+    /// Sample strains a t (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "0,1,2,4,8")]
+    pub strains: Vec<f64>,
+    /// Relative tolerance of the adaptive integrator.
+    #[arg(long, default_value_t = 1e-8)]
+    pub rtol: f64,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// `stability channel`.
+#[derive(Debug, Args)]
+pub struct ChannelArgs {
+    /// Area fractions (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "0.12,0.24")]
+    pub nu0: Vec<f64>,
+    /// Smallest e.
+    #[arg(long, default_value_t = 0.5)]
+    pub e_min: f64,
+    /// Largest e.
+    #[arg(long, default_value_t = 0.995)]
+    pub e_max: f64,
+    /// Points along e.
+    #[arg(long, default_value_t = 100)]
+    pub points: usize,
+    /// Largest k_y scanned for bands.
+    #[arg(long, default_value_t = 2.0)]
+    pub ky_max: f64,
+    /// k_y scan points.
+    #[arg(long, default_value_t = 400)]
+    pub ky_points: u32,
+    /// Channel height to compare with (the DEM's Delta).
+    #[arg(long, default_value_t = 180.0)]
+    pub delta: f64,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// Runs a stability subcommand.
+pub fn run(args: StabilityArgs) -> Result<(), String> {
+    match args.command {
+        StabilityCommand::Dispersion(a) => dispersion(&a),
+        StabilityCommand::BandE(a) => band_e(&a),
+        StabilityCommand::BandNu(a) => band_nu(&a),
+        StabilityCommand::Map(a) => map(&a),
+        StabilityCommand::Kelvin(a) => kelvin(&a),
+        StabilityCommand::Channel(a) => channel(&a),
+    }
+}
+
+fn base(nu0: f64, e: f64, c: &Common) -> Result<(BaseState<f64>, Coefficients<f64>), String> {
+    let b = BaseState::new(nu0, e, c.theta0).map_err(|err| {
+        format!(
+            "uniform state nu0 = {nu0}, e = {e}, theta0 = {}: {err}",
+            c.theta0
+        )
+    })?;
+    Ok((b, Coefficients::new(&b, c.variant.kernel())))
+}
+
+fn out_dir(c: &Common) -> Result<&Path, String> {
+    std::fs::create_dir_all(&c.out)
+        .map_err(|e| format!("creating output directory {}: {e}", c.out.display()))?;
+    Ok(&c.out)
+}
+
+fn csv_writer(path: &Path) -> Result<csv::Writer<std::fs::File>, String> {
+    csv::Writer::from_path(path).map_err(|e| format!("creating {}: {e}", path.display()))
+}
+
+fn csv_row<I, T>(w: &mut csv::Writer<std::fs::File>, path: &Path, row: I) -> Result<(), String>
+where
+    I: IntoIterator<Item = T>,
+    T: AsRef<[u8]>,
+{
+    w.write_record(row)
+        .map_err(|e| format!("writing {}: {e}", path.display()))
+}
+
+fn csv_done(mut w: csv::Writer<std::fs::File>, path: &Path) -> Result<(), String> {
+    w.flush()
+        .map_err(|e| format!("writing {}: {e}", path.display()))?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+fn threads(c: &Common) -> usize {
+    if c.threads > 0 {
+        c.threads
+    } else {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    }
+}
+
+/// `out[i] = f(i)` for i in 0..n on `threads` threads, contiguous chunks: bit-identical for any
+/// thread count, since each value is computed on its own.
+fn par_map<T, F>(n: usize, threads: usize, f: F) -> Vec<T>
+where
+    T: Send + Default + Clone,
+    F: Fn(usize) -> T + Sync,
+{
+    let mut out = vec![T::default(); n];
+    let chunk = n.div_ceil(threads.max(1)).max(1);
+    std::thread::scope(|s| {
+        for (c, part) in out.chunks_mut(chunk).enumerate() {
+            let f = &f;
+            s.spawn(move || {
+                for (k, o) in part.iter_mut().enumerate() {
+                    *o = f(c * chunk + k);
+                }
+            });
+        }
+    });
+    out
+}
+
+fn centre(lo: f64, hi: f64, n: usize, i: usize) -> f64 {
+    lo + (hi - lo) * (i as f64 + 0.5) / n as f64
+}
+
+fn check_grid(name: &str, lo: f64, hi: f64, n: usize) -> Result<(), String> {
+    if lo.is_finite() && hi.is_finite() && lo < hi && n >= 1 {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name}: need finite min < max and at least one cell (got {lo}..{hi}, {n})"
+        ))
+    }
+}
+
+fn fmt_bands(b: &Bands<f64>) -> String {
+    if b.bands.is_empty() {
+        return "none (stable)".into();
+    }
+    b.bands
+        .iter()
+        .map(|x| {
+            format!(
+                "[{}{:.5}, {:.5}{}]",
+                if x.open_lo { "<=" } else { "" },
+                x.lo,
+                x.hi,
+                if x.open_hi { "+" } else { "" }
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// One line series: label, colour, points.
+type Series = (String, RGBColor, Vec<(f64, f64)>);
+
+fn line_plot(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    hline: Option<f64>,
+) -> Result<(), String> {
+    let ctx = |e: &dyn std::fmt::Display| format!("drawing {}: {e}", path.display());
+    let pts = series.iter().flat_map(|s| s.2.iter());
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for &(x, y) in pts.filter(|p| p.0.is_finite() && p.1.is_finite()) {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    if let Some(h) = hline {
+        y0 = y0.min(h);
+        y1 = y1.max(h);
+    }
+    if x0 >= x1 {
+        x1 = x0 + 1.0;
+    }
+    if y0 >= y1 {
+        y1 = y0 + 1.0;
+    }
+    let pad = 0.05 * (y1 - y0);
+    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| ctx(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(75)
+        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+        .map_err(|e| ctx(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .y_label_formatter(&|v| format!("{v:.3e}"))
+        .draw()
+        .map_err(|e| ctx(&e))?;
+    for (label, colour, data) in series {
+        let colour = *colour;
+        chart
+            .draw_series(LineSeries::new(
+                data.iter().copied(),
+                colour.stroke_width(2),
+            ))
+            .map_err(|e| ctx(&e))?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+    }
+    if let Some(h) = hline {
+        chart
+            .draw_series(LineSeries::new([(x0, h), (x1, h)], BLACK.stroke_width(1)))
+            .map_err(|e| ctx(&e))?
+            .label(format!("{h}"))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| ctx(&e))?;
+    root.present().map_err(|e| ctx(&e))?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+const MODE_COLOURS: [RGBColor; 4] = [
+    RGBColor(178, 24, 43),
+    RGBColor(33, 102, 172),
+    RGBColor(27, 120, 55),
+    RGBColor(118, 42, 131),
+];
+
+fn print_base(b: &BaseState<f64>, c: &Coefficients<f64>, variant: VariantArg) {
+    println!(
+        "uniform state: nu0 = {}, e = {}, theta0 = {}, a = {:.10e}, tau0 = {:.6e}, P_yy = {:.6e} ({} L)",
+        b.nu0,
+        b.e,
+        b.theta0,
+        b.a,
+        b.tau0,
+        b.uniform.p_yy,
+        variant.name()
+    );
+    let (sound2, diff) = c.small_k();
+    println!(
+        "k = 0: eigenvalues 0, 0, 0, alpha2 = {:.6e}; small k: sound speed^2 = {:.6e}, banding sigma/k^2 = {:.6e}",
+        c.alpha2, -sound2, diff
+    );
+}
+
+fn dispersion(a: &DispersionArgs) -> Result<(), String> {
+    let (b, c) = base(a.nu0, a.e, &a.common)?;
+    let dir = out_dir(&a.common)?;
+    let scan = Scan::new(a.ky_min, a.ky_max, a.points)
+        .map_err(|e| format!("--ky-min/--ky-max/--points: {e}"))?;
+    print_base(&b, &c, a.common.variant);
+    let path = dir.join("dispersion.csv");
+    let mut w = csv_writer(&path)?;
+    csv_row(
+        &mut w,
+        &path,
+        [
+            "kx", "ky", "re1", "im1", "re2", "im2", "re3", "im3", "re4", "im4",
+        ],
+    )?;
+    let mut re: [Vec<(f64, f64)>; 4] = Default::default();
+    let mut im: [Vec<(f64, f64)>; 4] = Default::default();
+    let mut worst = 0.0f64;
+    for i in 0..scan.points {
+        let ky = scan.k(i);
+        let s = spectrum(&c, a.kx, ky).map_err(|e| format!("eigenvalues at k_y = {ky}: {e}"))?;
+        worst = worst.max(s.residual);
+        let mut row = vec![format!("{:e}", a.kx), format!("{ky:e}")];
+        for (m, v) in s.values.iter().enumerate() {
+            row.push(format!("{:e}", v.re));
+            row.push(format!("{:e}", v.im));
+            re[m].push((ky, v.re));
+            im[m].push((ky, v.im));
+        }
+        csv_row(&mut w, &path, &row)?;
+    }
+    csv_done(w, &path)?;
+    println!("largest characteristic-polynomial residual: {worst:.2e}");
+    let bands = unstable_bands(&c, a.kx, &scan).map_err(|e| format!("band scan: {e}"))?;
+    let peak = most_unstable(&c, a.kx, &scan).map_err(|e| format!("peak search: {e}"))?;
+    println!("unstable k_y bands: {}", fmt_bands(&bands));
+    println!(
+        "largest growth rate {:.6e} (= {:.6e} a) at k_y = {:.6}{}",
+        peak.growth,
+        peak.growth / b.a,
+        peak.ky,
+        if peak.at_edge { " (scan edge)" } else { "" }
+    );
+    let title = |what: &str| {
+        format!(
+            "{what} of the four modes, nu0 = {}, e = {}, kx = {} ({} L)",
+            a.nu0,
+            a.e,
+            a.kx,
+            a.common.variant.name()
+        )
+    };
+    let mk = |v: &[Vec<(f64, f64)>; 4]| -> Vec<Series> {
+        (0..4)
+            .map(|m| (format!("mode {}", m + 1), MODE_COLOURS[m], v[m].clone()))
+            .collect()
+    };
+    line_plot(
+        &dir.join("dispersion_re.svg"),
+        &title("Re sigma"),
+        "k_y",
+        "Re sigma",
+        &mk(&re),
+        Some(0.0),
+    )?;
+    line_plot(
+        &dir.join("dispersion_im.svg"),
+        &title("Im sigma"),
+        "k_y",
+        "Im sigma",
+        &mk(&im),
+        None,
+    )?;
+    Ok(())
+}
+
+/// A (parameter, k_y) map of sigma_1 / a plus per-column band edges; `make` builds the
+/// coefficients for the column parameter.
+#[allow(clippy::too_many_arguments)]
+fn band_map<F>(
+    name: &str,
+    par_name: &str,
+    par: (f64, f64, usize),
+    ky: &KyGrid,
+    common: &Common,
+    title: &str,
+    make: F,
+) -> Result<(), String>
+where
+    F: Fn(f64) -> Result<(BaseState<f64>, Coefficients<f64>), String> + Sync,
+{
+    let (p0, p1, nx) = par;
+    check_grid(par_name, p0, p1, nx)?;
+    check_grid("k_y", ky.ky_min, ky.ky_max, ky.ny)?;
+    if ky.ky_min < 0.0 {
+        return Err("--ky-min must be >= 0".into());
+    }
+    let dir = out_dir(common)?;
+    // Validate every column's base state once, before the threads start.
+    let cols: Vec<(BaseState<f64>, Coefficients<f64>)> = (0..nx)
+        .map(|i| make(centre(p0, p1, nx, i)))
+        .collect::<Result<_, _>>()?;
+    let n_thr = threads(common);
+    let t0 = Instant::now();
+    let vals = par_map(nx * ky.ny, n_thr, |idx| {
+        let (i, j) = (idx % nx, idx / nx);
+        let (b, c) = &cols[i];
+        let k = centre(ky.ky_min, ky.ky_max, ky.ny, j);
+        growth(c, 0.0, k).map_or(f64::NAN, |g| g / b.a)
+    });
+    let elapsed = t0.elapsed().as_secs_f64();
+    println!(
+        "{name}: {} x {} cells in {elapsed:.3} s on {n_thr} threads",
+        nx, ky.ny
+    );
+    let failed = vals.iter().filter(|v| !v.is_finite()).count();
+    if failed > 0 {
+        eprintln!("warning: {failed} cells failed (eigenvalue error), drawn grey");
+    }
+    let path = dir.join(format!("{name}.csv"));
+    let mut w = csv_writer(&path)?;
+    csv_row(&mut w, &path, [par_name, "ky", "growth_over_a"])?;
+    for (idx, v) in vals.iter().enumerate() {
+        let (i, j) = (idx % nx, idx / nx);
+        csv_row(
+            &mut w,
+            &path,
+            [
+                format!("{:e}", centre(p0, p1, nx, i)),
+                format!("{:e}", centre(ky.ky_min, ky.ky_max, ky.ny, j)),
+                format!("{v:e}"),
+            ],
+        )?;
+    }
+    csv_done(w, &path)?;
+    // Band edges per column, refined by bisection (kernel), on threads as well.
+    let scan = Scan::new(ky.ky_min.max(1e-3), ky.ky_max, (ky.ny as u32).max(2))
+        .map_err(|e| format!("k_y grid: {e}"))?;
+    let edges = par_map(nx, n_thr, |i| {
+        let (b, c) = &cols[i];
+        let bands = unstable_bands(c, 0.0, &scan).ok();
+        let peak = most_unstable(c, 0.0, &scan).ok();
+        (bands, peak, b.a)
+    });
+    let path = dir.join(format!("{name}_edges.csv"));
+    let mut w = csv_writer(&path)?;
+    csv_row(
+        &mut w,
+        &path,
+        [
+            par_name,
+            "bands",
+            "band_lo",
+            "band_hi",
+            "open_hi",
+            "peak_ky",
+            "peak_growth_over_a",
+        ],
+    )?;
+    for (i, (bands, peak, a)) in edges.iter().enumerate() {
+        let (nb, lo, hi, open) = match bands {
+            Some(b) if !b.bands.is_empty() => {
+                let first = b.bands[0];
+                let last = b.bands[b.bands.len() - 1];
+                (
+                    b.bands.len().to_string(),
+                    format!("{:e}", first.lo),
+                    format!("{:e}", last.hi),
+                    last.open_hi.to_string(),
+                )
+            }
+            Some(_) => ("0".into(), String::new(), String::new(), String::new()),
+            None => ("error".into(), String::new(), String::new(), String::new()),
+        };
+        let (pk, pg) = peak.map_or((String::new(), String::new()), |p| {
+            (format!("{:e}", p.ky), format!("{:e}", p.growth / a))
+        });
+        csv_row(
+            &mut w,
+            &path,
+            [
+                format!("{:e}", centre(p0, p1, nx, i)),
+                nb,
+                lo,
+                hi,
+                open,
+                pk,
+                pg,
+            ],
+        )?;
+    }
+    csv_done(w, &path)?;
+    let svg = dir.join(format!("{name}.svg"));
+    heatmap::write_svg(
+        &svg,
+        &Heatmap {
+            title,
+            x_label: par_name,
+            y_label: "k_y",
+            z_label: "sigma_1 / a",
+            x_range: (p0, p1),
+            y_range: (ky.ky_min, ky.ky_max),
+            nx,
+            ny: ky.ny,
+            values: &vals,
+            colours: ColourMap::Diverging,
+        },
+    )?;
+    println!("wrote {}", svg.display());
+    Ok(())
+}
+
+fn band_e(a: &BandEArgs) -> Result<(), String> {
+    let title = format!(
+        "largest growth rate / a over (e, k_y), nu0 = {} ({} L)",
+        a.nu0,
+        a.common.variant.name()
+    );
+    band_map(
+        "band_e",
+        "e",
+        (a.e_min, a.e_max, a.nx),
+        &a.ky,
+        &a.common,
+        &title,
+        |e| base(a.nu0, e, &a.common),
+    )
+}
+
+fn band_nu(a: &BandNuArgs) -> Result<(), String> {
+    let title = format!(
+        "largest growth rate / a over (nu0, k_y), e = {} ({} L)",
+        a.e,
+        a.common.variant.name()
+    );
+    band_map(
+        "band_nu",
+        "nu0",
+        (a.nu_min, a.nu_max, a.nx),
+        &a.ky,
+        &a.common,
+        &title,
+        |nu| base(nu, a.e, &a.common),
+    )
+}
+
+fn map(a: &MapArgs) -> Result<(), String> {
+    check_grid("e", a.e_min, a.e_max, a.nx)?;
+    check_grid("nu0", a.nu_min, a.nu_max, a.ny)?;
+    let dir = out_dir(&a.common)?;
+    let mut cells = Vec::with_capacity(a.nx * a.ny);
+    for j in 0..a.ny {
+        for i in 0..a.nx {
+            cells.push(base(
+                centre(a.nu_min, a.nu_max, a.ny, j),
+                centre(a.e_min, a.e_max, a.nx, i),
+                &a.common,
+            )?);
+        }
+    }
+    let n_thr = threads(&a.common);
+    let t0 = Instant::now();
+    let vals = par_map(cells.len(), n_thr, |idx| {
+        let (b, c) = &cells[idx];
+        growth(c, 0.0, a.ky).map_or(f64::NAN, |g| g / b.a)
+    });
+    println!(
+        "map: {} x {} cells in {:.3} s on {n_thr} threads",
+        a.nx,
+        a.ny,
+        t0.elapsed().as_secs_f64()
+    );
+    let unstable = vals.iter().filter(|v| **v > 0.0).count();
+    println!(
+        "unstable cells at k_y = {}: {unstable} of {}",
+        a.ky,
+        vals.len()
+    );
+    let path = dir.join("map_e_nu.csv");
+    let mut w = csv_writer(&path)?;
+    csv_row(&mut w, &path, ["e", "nu0", "ky", "growth_over_a"])?;
+    for (idx, v) in vals.iter().enumerate() {
+        let (i, j) = (idx % a.nx, idx / a.nx);
+        csv_row(
+            &mut w,
+            &path,
+            [
+                format!("{:e}", centre(a.e_min, a.e_max, a.nx, i)),
+                format!("{:e}", centre(a.nu_min, a.nu_max, a.ny, j)),
+                format!("{:e}", a.ky),
+                format!("{v:e}"),
+            ],
+        )?;
+    }
+    csv_done(w, &path)?;
+    let title = format!(
+        "largest growth rate / a over (e, nu0), k_y = {} ({} L)",
+        a.ky,
+        a.common.variant.name()
+    );
+    let svg = dir.join("map_e_nu.svg");
+    heatmap::write_svg(
+        &svg,
+        &Heatmap {
+            title: &title,
+            x_label: "e",
+            y_label: "nu0",
+            z_label: "sigma_1 / a",
+            x_range: (a.e_min, a.e_max),
+            y_range: (a.nu_min, a.nu_max),
+            nx: a.nx,
+            ny: a.ny,
+            values: &vals,
+            colours: ColourMap::Diverging,
+        },
+    )?;
+    println!("wrote {}", svg.display());
+    Ok(())
+}
+
+fn kelvin(a: &KelvinArgs) -> Result<(), String> {
+    let (b, c) = base(a.nu0, a.e, &a.common)?;
+    check_grid("k_x0", 0.0, a.kx_max, a.nx)?;
+    check_grid("k_y0", -a.ky_max, a.ky_max, a.ny)?;
+    let mut strains = a.strains.clone();
+    if strains.is_empty() || strains.iter().any(|s| !(s.is_finite() && *s >= 0.0)) {
+        return Err("--strains: need non-negative finite strains".into());
+    }
+    strains.sort_by(f64::total_cmp);
+    if !(a.rtol > 0.0 && a.rtol < 1.0) {
+        return Err("--rtol must lie in (0, 1)".into());
+    }
+    if b.a <= 0.0 {
+        return Err("no shear (e = 1): strains are undefined".into());
+    }
+    let dir = out_dir(&a.common)?;
+    print_base(&b, &c, a.common.variant);
+    let times: Vec<f64> = strains.iter().map(|s| s / b.a).collect();
+    let opts = OdeOptions::new(a.rtol, a.rtol * 1e-2);
+    let n_thr = threads(&a.common);
+    let nt = times.len();
+    let t0 = Instant::now();
+    let cells = par_map(a.nx * a.ny, n_thr, |idx| {
+        let (i, j) = (idx % a.nx, idx / a.nx);
+        let kx0 = centre(0.0, a.kx_max, a.nx, i);
+        let ky0 = centre(-a.ky_max, a.ky_max, a.ny, j);
+        let mut out = vec![KelvinSample::default(); nt];
+        match shearing_mode(&c, kx0, ky0, &times, &mut out, &opts) {
+            Ok(_) => Some(out),
+            Err(_) => None,
+        }
+    });
+    println!(
+        "kelvin: {} x {} modes x {nt} strains in {:.3} s on {n_thr} threads",
+        a.nx,
+        a.ny,
+        t0.elapsed().as_secs_f64()
+    );
+    let failed = cells.iter().filter(|c| c.is_none()).count();
+    if failed > 0 {
+        eprintln!("warning: {failed} modes failed to integrate, drawn grey");
+    }
+    let path = dir.join("kelvin.csv");
+    let mut w = csv_writer(&path)?;
+    csv_row(
+        &mut w,
+        &path,
+        [
+            "kx0",
+            "ky0",
+            "strain",
+            "t",
+            "ky",
+            "amplification",
+            "growth_over_a",
+            "frozen_over_a",
+        ],
+    )?;
+    for (idx, cell) in cells.iter().enumerate() {
+        let (i, j) = (idx % a.nx, idx / a.nx);
+        let kx0 = centre(0.0, a.kx_max, a.nx, i);
+        let ky0 = centre(-a.ky_max, a.ky_max, a.ny, j);
+        for (k, s) in strains.iter().enumerate() {
+            let row = match cell {
+                Some(o) => [
+                    format!("{kx0:e}"),
+                    format!("{ky0:e}"),
+                    format!("{s}"),
+                    format!("{:e}", o[k].t),
+                    format!("{:e}", o[k].ky),
+                    format!("{:e}", o[k].amplification),
+                    format!("{:e}", o[k].growth / b.a),
+                    format!("{:e}", o[k].frozen / b.a),
+                ],
+                None => [
+                    format!("{kx0:e}"),
+                    format!("{ky0:e}"),
+                    format!("{s}"),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                ],
+            };
+            csv_row(&mut w, &path, &row)?;
+        }
+    }
+    csv_done(w, &path)?;
+    for (k, s) in strains.iter().enumerate() {
+        let pick = |f: fn(&KelvinSample<f64>) -> f64| -> Vec<f64> {
+            cells
+                .iter()
+                .map(|c| c.as_ref().map_or(f64::NAN, |o| f(&o[k])))
+                .collect()
+        };
+        let log_g = pick(|o| o.amplification.log10());
+        let frozen = pick(|o| o.frozen);
+        let frozen: Vec<f64> = frozen.iter().map(|v| v / b.a).collect();
+        let max_g = log_g
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(f64::MIN, f64::max);
+        let n_unst = frozen.iter().filter(|v| **v > 0.0).count();
+        println!(
+            "strain {s}: max amplification {:.4e}, frozen-unstable cells {n_unst} of {}",
+            10f64.powf(max_g),
+            frozen.len()
+        );
+        for (what, vals, label) in [
+            ("amplification", &log_g, "log10 G"),
+            ("frozen", &frozen, "sigma_frozen / a"),
+        ] {
+            let title = format!(
+                "{what}, strain a t = {s}, nu0 = {}, e = {} ({} L)",
+                a.nu0,
+                a.e,
+                a.common.variant.name()
+            );
+            let svg = dir.join(format!("kelvin_{what}_strain{s}.svg"));
+            heatmap::write_svg(
+                &svg,
+                &Heatmap {
+                    title: &title,
+                    x_label: "k_x0",
+                    y_label: "k_y0",
+                    z_label: label,
+                    x_range: (0.0, a.kx_max),
+                    y_range: (-a.ky_max, a.ky_max),
+                    nx: a.nx,
+                    ny: a.ny,
+                    values: vals,
+                    colours: ColourMap::Diverging,
+                },
+            )?;
+            println!("wrote {}", svg.display());
+        }
+    }
+    Ok(())
+}
+
+fn channel(a: &ChannelArgs) -> Result<(), String> {
+    check_grid("e", a.e_min, a.e_max, a.points)?;
+    if !(a.delta > 0.0 && a.delta.is_finite()) {
+        return Err("--delta must be positive".into());
+    }
+    if a.nu0.is_empty() {
+        return Err("--nu0: give at least one area fraction".into());
+    }
+    let dir = out_dir(&a.common)?;
+    let scan =
+        Scan::new(1e-3, a.ky_max, a.ky_points).map_err(|e| format!("--ky-max/--ky-points: {e}"))?;
+    let path = dir.join("channel.csv");
+    let mut w = csv_writer(&path)?;
+    csv_row(
+        &mut w,
+        &path,
+        [
+            "nu0",
+            "e",
+            "delta_c",
+            "band_hi",
+            "bounded_by_scan",
+            "unstable_modes_at_delta",
+            "delta",
+        ],
+    )?;
+    let n_thr = threads(&a.common);
+    let mut series = Vec::new();
+    let colours = [
+        MODE_COLOURS[0],
+        MODE_COLOURS[1],
+        MODE_COLOURS[2],
+        MODE_COLOURS[3],
+    ];
+    for (ni, &nu0) in a.nu0.iter().enumerate() {
+        let es: Vec<f64> = (0..a.points)
+            .map(|i| centre(a.e_min, a.e_max, a.points, i))
+            .collect();
+        let coeffs: Vec<_> = es
+            .iter()
+            .map(|&e| base(nu0, e, &a.common))
+            .collect::<Result<_, _>>()?;
+        let rows = par_map(es.len(), n_thr, |i| {
+            let (_, c) = &coeffs[i];
+            let crit = critical_height(c, &scan).ok();
+            let modes = channel_modes(c, a.delta, 200).ok();
+            (crit, modes)
+        });
+        let mut pts = Vec::new();
+        for (e, (crit, modes)) in es.iter().zip(rows.iter()) {
+            let (dc, hi, bounded) = match crit {
+                Some(cr) => (
+                    cr.delta_c.map_or(String::new(), |d| format!("{d:e}")),
+                    cr.bands.top().map_or(String::new(), |h| format!("{h:e}")),
+                    cr.bounded_by_scan.to_string(),
+                ),
+                None => ("error".into(), String::new(), String::new()),
+            };
+            if let Some(d) = crit.as_ref().and_then(|c| c.delta_c) {
+                pts.push((*e, d));
+            }
+            let um = modes.map_or("error".to_string(), |m| m.unstable.to_string());
+            csv_row(
+                &mut w,
+                &path,
+                [
+                    format!("{nu0}"),
+                    format!("{e:e}"),
+                    dc,
+                    hi,
+                    bounded,
+                    um,
+                    format!("{}", a.delta),
+                ],
+            )?;
+        }
+        let stable_all = a.points - pts.len();
+        println!(
+            "nu0 = {nu0}: {} of {} e values have an unstable k_x = 0 band; the rest are stable at every height",
+            pts.len(),
+            a.points
+        );
+        if let (Some(first), Some(last)) = (pts.first(), pts.last()) {
+            println!(
+                "  Delta_c from {:.4} (e = {:.4}) to {:.4} (e = {:.4}); DEM Delta = {}",
+                first.1, first.0, last.1, last.0, a.delta
+            );
+        }
+        let _ = stable_all;
+        series.push((format!("nu0 = {nu0}"), colours[ni % 4], pts));
+    }
+    csv_done(w, &path)?;
+    line_plot(
+        &dir.join("channel.svg"),
+        &format!(
+            "critical channel height (k_x = 0 modes, {} L)",
+            a.common.variant.name()
+        ),
+        "e",
+        "Delta_c",
+        &series,
+        Some(a.delta),
+    )?;
+    Ok(())
+}
