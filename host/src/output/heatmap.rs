@@ -5,7 +5,7 @@
 //! [`ColourMap::Diverging`] puts white at zero, blue below and red above, each side scaled to
 //! its own extreme, so that the sign (stable / unstable for a growth rate) is what the eye reads
 //! first; [`ColourMap::Sequential`] runs from dark to light over [min, max]. A colour bar with
-//! the scale is drawn on the right. Cells are quantised to 256 colours and runs of equal colour
+//! the scale is drawn on the right. Cells are quantised to 255 colours and runs of equal colour
 //! along x are merged into one rectangle, which keeps a 256 x 256 map's SVG small.
 
 use plotters::prelude::*;
@@ -46,7 +46,8 @@ pub struct Heatmap<'a> {
     pub colours: ColourMap,
 }
 
-const LEVELS: usize = 256;
+/// Odd, so that zero maps to the exact middle level (white in the diverging map).
+const LEVELS: usize = 255;
 
 fn lerp(a: (u8, u8, u8), b: (u8, u8, u8), t: f64) -> RGBColor {
     let m = |x: u8, y: u8| (f64::from(x) + (f64::from(y) - f64::from(x)) * t).round() as u8;
