@@ -147,7 +147,10 @@ fn kelvin_amplification_matches_an_independent_rk4() {
     let (kx0, ky0) = (0.05, 0.3);
     shearing_mode(&c, kx0, ky0, &times, &mut out, &opts()).unwrap();
     assert!((out[0].amplification - 1.0).abs() < 1e-12);
+    assert!((out[0].density - 1.0).abs() < 1e-12);
     for (o, &t) in out.iter().zip(times.iter()).skip(1) {
+        // A row norm never exceeds the spectral norm (plus the eigen-solver's rounding).
+        assert!(o.density <= o.amplification * (1.0 + 1e-12));
         let g = rk4_amplification(&c, kx0, ky0, t, 20_000);
         // RK4 with h = 2e-3: global error ~ h^4 |L|^5 t ~ 1e-9; adaptive at rtol 1e-10;
         // power iteration converged (500 iterations, separated singular values).

@@ -859,6 +859,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                     format!("{:e}", o[k].t),
                     format!("{:e}", o[k].ky),
                     format!("{:e}", o[k].amplification),
+                    format!("{:e}", o[k].density),
                     format!("{:e}", o[k].growth / b.a),
                     format!("{:e}", o[k].frozen / b.a),
                 ],
@@ -866,6 +867,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                     format!("{kx0:e}"),
                     format!("{ky0:e}"),
                     format!("{s}"),
+                    String::new(),
                     String::new(),
                     String::new(),
                     String::new(),
@@ -885,21 +887,25 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                 .collect()
         };
         let log_g = pick(|o| o.amplification.log10());
+        let log_d = pick(|o| o.density.log10());
         let frozen = pick(|o| o.frozen);
         let frozen: Vec<f64> = frozen.iter().map(|v| v / b.a).collect();
-        let max_g = log_g
-            .iter()
-            .copied()
-            .filter(|v| v.is_finite())
-            .fold(f64::MIN, f64::max);
+        let top = |v: &[f64]| {
+            v.iter()
+                .copied()
+                .filter(|v| v.is_finite())
+                .fold(f64::MIN, f64::max)
+        };
         let n_unst = frozen.iter().filter(|v| **v > 0.0).count();
         println!(
-            "strain {s}: max amplification {:.4e}, frozen-unstable cells {n_unst} of {}",
-            10f64.powf(max_g),
+            "strain {s}: max amplification {:.4e}, max density amplification {:.4e}, frozen-unstable cells {n_unst} of {}",
+            10f64.powf(top(&log_g)),
+            10f64.powf(top(&log_d)),
             frozen.len()
         );
         for (what, vals, label) in [
             ("amplification", &log_g, "log10 G"),
+            ("density", &log_d, "log10 G_nu"),
             ("frozen", &frozen, "sigma_frozen / a"),
         ] {
             let title = format!(
@@ -1034,4 +1040,41 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
         Some(a.delta),
     )?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn maps_are_bit_identical_for_any_thread_count() {
+        let common = Common {
+            theta0: 1.0,
+            variant: VariantArg::Derived,
+            out: PathBuf::from("unused"),
+            threads: 1,
+        };
+        let (_, c) = base(0.3, 0.7, &common).unwrap();
+        let cell = |i: usize| growth(&c, 0.01 * (i % 7) as f64, 0.002 + 0.01 * i as f64).unwrap();
+        let one = par_map(101, 1, cell);
+        for t in [2, 3, 8, 200] {
+            let many = par_map(101, t, cell);
+            assert!(one
+                .iter()
+                .zip(many.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits()));
+        }
+    }
+
+    #[test]
+    fn bad_user_input_is_an_error_not_a_panic() {
+        let common = Common {
+            theta0: -1.0,
+            variant: VariantArg::Derived,
+            out: PathBuf::from("unused"),
+            threads: 1,
+        };
+        assert!(base(0.12, 0.798, &common).unwrap_err().contains("theta0"));
+        assert!(check_grid("e", 1.0, 0.5, 10).is_err());
+    }
 }

@@ -20,7 +20,8 @@
 //! error test). At each sample: `G = sqrt(lambda_max(Phi~^H Phi~))` (eigenvalues of the Hermitian
 //! product by [`super::eigen`]), the optimal output direction `u1` by repeated squaring of
 //! `Phi~ Phi~^H` (converges as (lambda2/lambda1)^(2^n)), and the instantaneous growth
-//! `d ln G / dt = Re(u1^H L~(t) u1)` (the derivative of the top singular value).
+//! `d ln G / dt = Re(u1^H L~(t) u1)` (the derivative of the top singular value). The density
+//! amplification is the norm of the first row of `Phi~`.
 
 use super::complex::{mat_mul, mat_vec, Cx, Mat4};
 use super::eigen::{eigenvalues, EigenError};
@@ -62,6 +63,10 @@ pub struct KelvinSample<R> {
     pub ky: R,
     /// G(t) = ||S Phi(t) S^-1||_2, the optimal amplification since t = 0.
     pub amplification: R,
+    /// The optimal amplification of the density alone, `max_X0 |nu'(t)/nu0| / |X~(0)|` (the
+    /// norm of the first row of `S Phi S^-1`): clustering, as opposed to the algebraic
+    /// lift-up of u_x by u_y that dominates G at small k_x0.
+    pub density: R,
     /// d ln G / dt at t.
     pub growth: R,
     /// Largest real part of the eigenvalues of the frozen L(k_x0, k_y(t)).
@@ -207,10 +212,15 @@ pub fn shearing_mode<R: Real>(
             growth += (ui.conj() * *li).re;
         }
         let frozen = eigenvalues(&m).map_err(KelvinError::Eigen)?.growth();
+        let density = phi[0]
+            .iter()
+            .map(|z| z.norm_sqr())
+            .fold(R::ZERO, |a, b| a + b);
         *o = KelvinSample {
             t,
             ky: ky0 - c.a * kx0 * t,
             amplification: g,
+            density: density.sqrt(),
             growth,
             frozen,
         };
