@@ -842,6 +842,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
             "t",
             "ky",
             "amplification",
+            "density_amplification",
             "growth_over_a",
             "frozen_over_a",
         ],
@@ -1064,6 +1065,105 @@ mod tests {
                 .zip(many.iter())
                 .all(|(a, b)| a.to_bits() == b.to_bits()));
         }
+    }
+
+    fn tmp_common(tag: &str) -> Common {
+        Common {
+            theta0: 1.0,
+            variant: VariantArg::Derived,
+            out: std::env::temp_dir().join(format!("granshear-stab-{tag}-{}", std::process::id())),
+            threads: 2,
+        }
+    }
+
+    /// Every row of a CSV has as many fields as its header.
+    fn check_csv(path: &Path, columns: usize) -> usize {
+        let mut r = csv::Reader::from_path(path).unwrap();
+        assert_eq!(r.headers().unwrap().len(), columns, "{}", path.display());
+        r.records()
+            .map(|rec| assert_eq!(rec.unwrap().len(), columns))
+            .count()
+    }
+
+    #[test]
+    fn every_subcommand_writes_consistent_csvs_on_a_small_grid() {
+        let common = tmp_common("all");
+        let ky = KyGrid {
+            ky_min: 1e-3,
+            ky_max: 0.5,
+            ny: 6,
+        };
+        let cmds = [
+            StabilityCommand::Dispersion(DispersionArgs {
+                nu0: 0.4,
+                e: 0.798,
+                kx: 0.0,
+                ky_min: 1e-3,
+                ky_max: 0.5,
+                points: 20,
+                common: common.clone(),
+            }),
+            StabilityCommand::BandE(BandEArgs {
+                nu0: 0.4,
+                e_min: 0.6,
+                e_max: 0.9,
+                nx: 5,
+                ky: ky.clone(),
+                common: common.clone(),
+            }),
+            StabilityCommand::BandNu(BandNuArgs {
+                e: 0.798,
+                nu_min: 0.1,
+                nu_max: 0.5,
+                nx: 5,
+                ky: ky.clone(),
+                common: common.clone(),
+            }),
+            StabilityCommand::Map(MapArgs {
+                ky: 0.05,
+                e_min: 0.6,
+                e_max: 0.9,
+                nu_min: 0.1,
+                nu_max: 0.5,
+                nx: 4,
+                ny: 3,
+                common: common.clone(),
+            }),
+            StabilityCommand::Kelvin(KelvinArgs {
+                nu0: 0.12,
+                e: 0.798,
+                kx_max: 0.2,
+                ky_max: 0.2,
+                nx: 3,
+                ny: 4,
+                strains: vec![0.0, 1.0],
+                rtol: 1e-6,
+                common: common.clone(),
+            }),
+            StabilityCommand::Channel(ChannelArgs {
+                nu0: vec![0.12, 0.4],
+                e_min: 0.6,
+                e_max: 0.9,
+                points: 3,
+                ky_max: 1.0,
+                ky_points: 50,
+                delta: 180.0,
+                common: common.clone(),
+            }),
+        ];
+        for command in cmds {
+            run(StabilityArgs { command }).unwrap();
+        }
+        let d = &common.out;
+        assert_eq!(check_csv(&d.join("dispersion.csv"), 10), 20);
+        assert_eq!(check_csv(&d.join("band_e.csv"), 3), 30);
+        assert_eq!(check_csv(&d.join("band_e_edges.csv"), 7), 5);
+        assert_eq!(check_csv(&d.join("band_nu.csv"), 3), 30);
+        assert_eq!(check_csv(&d.join("map_e_nu.csv"), 4), 12);
+        assert_eq!(check_csv(&d.join("kelvin.csv"), 9), 24);
+        assert_eq!(check_csv(&d.join("channel.csv"), 7), 6);
+        assert!(d.join("kelvin_density_strain1.svg").exists());
+        std::fs::remove_dir_all(d).unwrap();
     }
 
     #[test]
