@@ -221,8 +221,9 @@ pub struct KelvinArgs {
     /// Sample strains a t (comma-separated).
     #[arg(long, value_delimiter = ',', default_value = "0,1,2,4,8")]
     pub strains: Vec<f64>,
-    /// Relative tolerance of the adaptive integrator.
-    #[arg(long, default_value_t = 1e-8)]
+    /// Relative tolerance of the adaptive integrator (1e-6 and 1e-8 give the same maps to 5
+    /// digits; see docs/PERFORMANCE.md).
+    #[arg(long, default_value_t = 1e-6)]
     pub rtol: f64,
     #[command(flatten)]
     pub common: Common,
