@@ -1014,11 +1014,11 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
                 ],
             )?;
         }
-        let stable_all = a.points - pts.len();
         println!(
-            "nu0 = {nu0}: {} of {} e values have an unstable k_x = 0 band; the rest are stable at every height",
+            "nu0 = {nu0}: {} of {} e values have an unstable k_x = 0 band (finite Delta_c); {} are stable at every height",
             pts.len(),
-            a.points
+            a.points,
+            a.points - pts.len()
         );
         if let (Some(first), Some(last)) = (pts.first(), pts.last()) {
             println!(
@@ -1026,8 +1026,7 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
                 first.1, first.0, last.1, last.0, a.delta
             );
         }
-        let _ = stable_all;
-        series.push((format!("nu0 = {nu0}"), colours[ni % 4], pts));
+        series.push((format!("nu0 = {nu0}"), colours[ni % colours.len()], pts));
     }
     csv_done(w, &path)?;
     line_plot(
