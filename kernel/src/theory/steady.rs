@@ -238,6 +238,7 @@ pub struct Couette<R> {
 
 /// Per-panel data handed to a visitor of the quadrature march.
 struct Panel<R> {
+    var: Var,
     a: R,
     b: R,
     y_a: R,
@@ -247,7 +248,27 @@ struct Panel<R> {
     duds: [R; M],
 }
 
-/// dy/ds and du/ds at the nodes of a panel, and the running sums at its end.
+/// The integration variable of a panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Var {
+    /// s with nu = nu0 - s^2 (near the centre: removes the 1/sqrt singularity of (6.20)).
+    S,
+    /// nu itself, marching downwards (toward the wall: keeps full relative precision).
+    Nu,
+}
+
+impl Var {
+    /// (nu, -dnu/dx) at x.
+    #[inline]
+    fn map<R: Real>(self, nu0: R, x: R) -> (R, R) {
+        match self {
+            Var::S => (nu0 - x * x, R::TWO * x),
+            Var::Nu => (x, -R::ONE),
+        }
+    }
+}
+
+/// dy/dx and du/dx at the nodes of a panel, and the running sums at its end.
 type PanelOut<R> = ([R; M], [R; M], Acc<R>);
 
 #[derive(Clone, Copy)]
@@ -333,8 +354,16 @@ impl<R: Real> Couette<R> {
         crate::theory::uniform::critical_eps(&self.c, nu)
     }
 
-    fn panel_nodes(&self, nu0: R, a: R, b: R, acc: Acc<R>) -> Result<PanelOut<R>, SteadyError<R>> {
-        let s = self.quad.nodes(a, b);
+    /// Integrates one panel in the variable `var` from `a` to `b` (for [`Var::Nu`] `b < a`).
+    fn panel_nodes(
+        &self,
+        nu0: R,
+        var: Var,
+        a: R,
+        b: R,
+        acc: Acc<R>,
+    ) -> Result<PanelOut<R>, SteadyError<R>> {
+        let x = self.quad.nodes(a, b);
         let mut di = [R::ZERO; M];
         let mut loc = [Local {
             f: R::ZERO,
@@ -342,9 +371,13 @@ impl<R: Real> Couette<R> {
             dudy: R::ZERO,
             theta: R::ZERO,
         }; M];
+        let mut nus = [R::ZERO; M];
+        let mut jac = [R::ZERO; M];
         for k in 0..M {
-            loc[k] = self.local(nu0 - s[k] * s[k]);
-            di[k] = -R::TWO * s[k] * loc[k].f * loc[k].g;
+            // nu(x) and -dnu/dx.
+            (nus[k], jac[k]) = var.map(nu0, x[k]);
+            loc[k] = self.local(nus[k]);
+            di[k] = -jac[k] * loc[k].f * loc[k].g;
         }
         let run = self.quad.running(a, b, &di);
         let mut dyds = [R::ZERO; M];
@@ -354,12 +387,12 @@ impl<R: Real> Couette<R> {
             let i = acc.i + run[k];
             if i.partial_cmp(&R::ZERO) != Some(core::cmp::Ordering::Greater) {
                 return Err(SteadyError::TurningPoint {
-                    nu: nu0 - s[k] * s[k],
+                    nu: nus[k],
                     y: acc.y,
                 });
             }
-            dyds[k] = R::TWO * s[k] * loc[k].f / (R::TWO * i).sqrt();
-            dmds[k] = (nu0 - s[k] * s[k]) * dyds[k];
+            dyds[k] = jac[k] * loc[k].f / (R::TWO * i).sqrt();
+            dmds[k] = nus[k] * dyds[k];
             duds[k] = loc[k].dudy * dyds[k];
         }
         let end = Acc {
@@ -370,7 +403,7 @@ impl<R: Real> Couette<R> {
         };
         if !(end.i > R::ZERO && end.y.is_finite()) {
             return Err(SteadyError::TurningPoint {
-                nu: nu0 - b * b,
+                nu: var.map(nu0, b).0,
                 y: acc.y,
             });
         }
@@ -407,19 +440,27 @@ impl<R: Real> Couette<R> {
             m: R::ZERO,
             u: R::ZERO,
         };
+        let mut var = Var::S;
         let mut a = R::ZERO;
         let mut evals = 0u32;
         for _ in 0..MAX_PANELS {
-            let dist = (nu0.sqrt() - a).min((a * a + R::ONE - nu0).sqrt());
-            let b = a + ratio * dist;
-            let (dyds, duds, end) = self.panel_nodes(nu0, a, b, acc)?;
+            let b = match var {
+                Var::S => {
+                    let dist = (nu0.sqrt() - a).min((a * a + R::ONE - nu0).sqrt());
+                    a + ratio * dist
+                }
+                Var::Nu => a - ratio * a.min(R::ONE - a),
+            };
+            let (dyds, duds, end) = self.panel_nodes(nu0, var, a, b, acc)?;
             evals += M as u32;
             if end.y >= self.half {
-                let (sw, dyds_w, duds_w, end_w, ev) = self.locate_wall(nu0, a, b, acc, end.y)?;
+                let (xw, dyds_w, duds_w, end_w, ev) =
+                    self.locate_wall(nu0, var, a, b, acc, end.y)?;
                 evals += ev;
                 visit(&Panel {
+                    var,
                     a,
-                    b: sw,
+                    b: xw,
                     y_a: acc.y,
                     u_a: acc.u,
                     y_b: end_w.y,
@@ -428,13 +469,14 @@ impl<R: Real> Couette<R> {
                 });
                 return Ok(HalfProfile {
                     nu0,
-                    nu_wall: nu0 - sw * sw,
+                    nu_wall: var.map(nu0, xw).0,
                     mean: end_w.m / end_w.y,
                     u_wall: end_w.u,
                     evaluations: evals,
                 });
             }
             visit(&Panel {
+                var,
                 a,
                 b,
                 y_a: acc.y,
@@ -445,6 +487,12 @@ impl<R: Real> Couette<R> {
             });
             acc = end;
             a = b;
+            // Beyond nu0/2, march in nu itself: nu = nu0 - s^2 would lose the relative precision
+            // of a dilute nu to cancellation (nu0/nu digits).
+            if var == Var::S && a * a >= nu0 * R::HALF {
+                var = Var::Nu;
+                a = nu0 - a * a;
+            }
         }
         Err(SteadyError::PanelLimit)
     }
@@ -455,19 +503,23 @@ impl<R: Real> Couette<R> {
     fn locate_wall(
         &self,
         nu0: R,
+        var: Var,
         a: R,
         b: R,
         acc: Acc<R>,
         y_b: R,
     ) -> Result<(R, [R; M], [R; M], Acc<R>, u32), SteadyError<R>> {
-        let (mut lo, mut hi) = (a, b);
-        let mut s = a + (b - a) * (self.half - acc.y) / (y_b - acc.y);
+        // Work in t in [0, 1] along the panel, x = a + t (b - a), so both directions look alike.
+        let (mut lo, mut hi) = (R::ZERO, R::ONE);
+        let mut t = (self.half - acc.y) / (y_b - acc.y);
         let tol = R::from_f64(1e-14) * self.half;
         let mut evals = 0u32;
         let mut best = None;
         for _ in 0..60 {
-            let (dyds, duds, end) = self.panel_nodes(nu0, a, s, acc)?;
-            let loc = self.local(nu0 - s * s);
+            let s = a + t * (b - a);
+            let (dyds, duds, end) = self.panel_nodes(nu0, var, a, s, acc)?;
+            let (nu, jac) = var.map(nu0, s);
+            let loc = self.local(nu);
             evals += M as u32 + 1;
             let r = end.y - self.half;
             best = Some((s, dyds, duds, end));
@@ -475,18 +527,18 @@ impl<R: Real> Couette<R> {
                 break;
             }
             if r > R::ZERO {
-                hi = s;
+                hi = t;
             } else {
-                lo = s;
+                lo = t;
             }
-            let slope = R::TWO * s * loc.f / (R::TWO * end.i).sqrt();
-            let newton = s - r / slope;
-            s = if newton > lo && newton < hi && slope.is_finite() {
+            let slope = jac * loc.f / (R::TWO * end.i).sqrt() * (b - a);
+            let newton = t - r / slope;
+            t = if newton > lo && newton < hi && slope.is_finite() {
                 newton
             } else {
                 (lo + hi) * R::HALF
             };
-            if hi - lo <= R::EPSILON * hi {
+            if hi - lo <= R::EPSILON {
                 break;
             }
         }
@@ -710,7 +762,7 @@ impl<R: Real> Couette<R> {
                         }
                         let s = self.invert_panel(q, pn, ay);
                         let u = pn.u_a + q.running_at(pn.a, pn.b, &pn.duds, s);
-                        let v = nu0 - s * s;
+                        let v = pn.var.map(nu0, s).0;
                         nu[k] = v;
                         theta[k] = self.p / self.c.p(v).v;
                         ux[k] = if y[k] < R::ZERO { -u } else { u };
@@ -721,33 +773,36 @@ impl<R: Real> Couette<R> {
         }
     }
 
-    /// Solves y_a + int_a^s interp(dy/ds) = target for s in the panel (Newton + bisection).
+    /// Solves y_a + int_a^x interp(dy/dx) = target for x in the panel (Newton + bisection on
+    /// t in [0, 1], x = a + t (b - a)).
     fn invert_panel(&self, q: &GaussPanel<R>, pn: &Panel<R>, target: R) -> R {
         if target <= pn.y_a {
             return pn.a;
         }
-        let (mut lo, mut hi) = (pn.a, pn.b);
-        let mut s = pn.a + (pn.b - pn.a) * (target - pn.y_a) / (pn.y_b - pn.y_a);
+        let w = pn.b - pn.a;
+        let (mut lo, mut hi) = (R::ZERO, R::ONE);
+        let mut t = (target - pn.y_a) / (pn.y_b - pn.y_a);
         for _ in 0..50 {
-            let r = pn.y_a + q.running_at(pn.a, pn.b, &pn.dyds, s) - target;
+            let x = pn.a + t * w;
+            let r = pn.y_a + q.running_at(pn.a, pn.b, &pn.dyds, x) - target;
             if r > R::ZERO {
-                hi = s;
+                hi = t;
             } else {
-                lo = s;
+                lo = t;
             }
-            let d = q.interpolate(&pn.dyds, q.to_unit(pn.a, pn.b, s));
-            let newton = s - r / d;
+            let d = q.interpolate(&pn.dyds, R::TWO * t - R::ONE) * w;
+            let newton = t - r / d;
             let next = if newton > lo && newton < hi && d > R::ZERO {
                 newton
             } else {
                 (lo + hi) * R::HALF
             };
-            if (next - s).abs() <= R::from_f64(4.0) * R::EPSILON * s.abs().max(pn.b) {
-                return next;
+            if (next - t).abs() <= R::from_f64(4.0) * R::EPSILON {
+                return pn.a + next * w;
             }
-            s = next;
+            t = next;
         }
-        s
+        pn.a + t * w
     }
 }
 
