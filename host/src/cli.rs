@@ -13,12 +13,17 @@ pub struct Cli {
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
+    Steady(crate::steady::SteadyArgs),
+}
 
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
         None => Err("no default job yet".into()),
-        Some(command) => match command {},
+        Some(command) => match command {
+            Command::Steady(args) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
+        },
     }
 }

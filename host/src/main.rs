@@ -1,6 +1,8 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
 mod cli;
+mod output;
+mod steady;
 
 use clap::Parser;
 

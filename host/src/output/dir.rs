@@ -1,0 +1,84 @@
+//! Output folders: created on demand, existing results protected unless `--force`.
+
+use anyhow::{bail, Context, Result};
+use std::path::{Path, PathBuf};
+
+/// A folder that results are written into.
+#[derive(Debug, Clone)]
+pub struct OutputDir {
+    path: PathBuf,
+    force: bool,
+}
+
+impl OutputDir {
+    /// Creates `path` (and its parents) if needed. With `force = false`, files that already exist
+    /// are never overwritten: [`OutputDir::file`] refuses them.
+    pub fn create(path: &Path, force: bool) -> Result<Self> {
+        if path.exists() && !path.is_dir() {
+            bail!("output path {} exists and is not a folder", path.display());
+        }
+        std::fs::create_dir_all(path)
+            .with_context(|| format!("cannot create output folder {}", path.display()))?;
+        Ok(OutputDir {
+            path: path.to_path_buf(),
+            force,
+        })
+    }
+
+    /// Checks up front that none of `names` exists (unless forced), so a command fails before
+    /// doing any work rather than halfway through writing.
+    pub fn claim(&self, names: &[&str]) -> Result<()> {
+        if self.force {
+            return Ok(());
+        }
+        let taken: Vec<String> = names
+            .iter()
+            .filter(|n| self.path.join(n).exists())
+            .map(|n| n.to_string())
+            .collect();
+        if !taken.is_empty() {
+            bail!(
+                "{} already holds {}: choose another --out or pass --force to overwrite",
+                self.path.display(),
+                taken.join(", ")
+            );
+        }
+        Ok(())
+    }
+
+    /// The path of output file `name`; an error if it exists and overwriting is not forced.
+    pub fn file(&self, name: &str) -> Result<PathBuf> {
+        let p = self.path.join(name);
+        if p.exists() && !self.force {
+            bail!(
+                "{} exists: choose another --out or pass --force to overwrite",
+                p.display()
+            );
+        }
+        Ok(p)
+    }
+
+    /// The folder.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refuses_to_overwrite_unless_forced() {
+        let base = std::env::temp_dir().join(format!("granshear-dir-test-{}", std::process::id()));
+        let d = OutputDir::create(&base, false).unwrap();
+        let f = d.file("a.csv").unwrap();
+        std::fs::write(&f, "x").unwrap();
+        assert!(d.file("a.csv").is_err());
+        assert!(d.claim(&["b.csv", "a.csv"]).is_err());
+        assert!(d.claim(&["b.csv"]).is_ok());
+        let forced = OutputDir::create(&base, true).unwrap();
+        assert!(forced.file("a.csv").is_ok());
+        std::fs::remove_dir_all(&base).unwrap();
+    }
+}
