@@ -14,6 +14,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
+    Steady(crate::steady::SteadyArgs),
     /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
     /// channel heights.
     Stability(crate::stability::StabilityArgs),
@@ -24,6 +26,7 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
         None => Err("no default job yet".into()),
         Some(command) => match command {
+            Command::Steady(args) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
             Command::Stability(args) => crate::stability::run(args),
         },
     }

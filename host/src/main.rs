@@ -1,11 +1,9 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
 mod cli;
-mod output {
-    //! Output helpers (CSV, plots).
-    pub mod heatmap;
-}
+mod output;
 mod stability;
+mod steady;
 
 use clap::Parser;
 

@@ -8,7 +8,9 @@
 //! Growth rates are reported raw (at the given theta0) and divided by the shear rate a: since
 //! every rate scales as theta0^(1/2) (as does a), sigma / a depends on (k, nu0, e) only.
 
+use crate::output::dir::OutputDir;
 use crate::output::heatmap::{self, ColourMap, Heatmap};
+use crate::output::lines;
 use clap::{Args, Subcommand, ValueEnum};
 use granshear_kernel::solve::ode::OdeOptions;
 use granshear_kernel::theory::stability::channel::{channel_modes, critical_height};
@@ -17,7 +19,6 @@ use granshear_kernel::theory::stability::dispersion::{
 };
 use granshear_kernel::theory::stability::kelvin::{shearing_mode, KelvinSample};
 use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
-use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -86,6 +87,9 @@ pub struct Common {
     /// Worker threads for maps (0: all available cores).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
+    /// Overwrite existing result files in --out.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `stability dispersion`.
@@ -279,10 +283,18 @@ fn base(nu0: f64, e: f64, c: &Common) -> Result<(BaseState<f64>, Coefficients<f6
     Ok((b, Coefficients::new(&b, c.variant.kernel())))
 }
 
-fn out_dir(c: &Common) -> Result<&Path, String> {
-    std::fs::create_dir_all(&c.out)
-        .map_err(|e| format!("creating output directory {}: {e}", c.out.display()))?;
-    Ok(&c.out)
+fn out_dir(c: &Common) -> Result<OutputDir, String> {
+    OutputDir::create(&c.out, c.force).map_err(|e| format!("{e:#}"))
+}
+
+/// Fails before any work if one of `names` already exists in `dir` (unless `--force`).
+fn claim(dir: &OutputDir, names: &[&str]) -> Result<(), String> {
+    dir.claim(names).map_err(|e| format!("{e:#}"))
+}
+
+/// The path of result file `name` in `dir` (refused if it exists, unless `--force`).
+fn file(dir: &OutputDir, name: impl AsRef<str>) -> Result<PathBuf, String> {
+    dir.file(name.as_ref()).map_err(|e| format!("{e:#}"))
 }
 
 fn csv_writer(path: &Path) -> Result<csv::Writer<std::fs::File>, String> {
@@ -368,88 +380,57 @@ fn fmt_bands(b: &Bands<f64>) -> String {
         .join(" ")
 }
 
-/// One line series: label, colour, points.
-type Series = (String, RGBColor, Vec<(f64, f64)>);
+/// One line series: label and points.
+type Series = (String, Vec<(f64, f64)>);
 
+/// A line plot through the shared [`lines`] helper; `hline` adds a labelled horizontal line.
 fn line_plot(
     path: &Path,
-    title: &str,
-    x_label: &str,
-    y_label: &str,
+    plot: &lines::Plot<'_>,
     series: &[Series],
-    hline: Option<f64>,
+    hline: Option<(&str, f64)>,
 ) -> Result<(), String> {
-    let ctx = |e: &dyn std::fmt::Display| format!("drawing {}: {e}", path.display());
-    let pts = series.iter().flat_map(|s| s.2.iter());
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for &(x, y) in pts.filter(|p| p.0.is_finite() && p.1.is_finite()) {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(y);
-        y1 = y1.max(y);
+    let cols: Vec<(Vec<f64>, Vec<f64>)> = series
+        .iter()
+        .map(|(_, pts)| pts.iter().copied().unzip())
+        .collect();
+    let (x0, x1) = series
+        .iter()
+        .flat_map(|s| s.1.iter().map(|p| p.0))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+    let hx = [x0, x1];
+    let hy = hline.map_or([0.0; 2], |(_, h)| [h, h]);
+    let mut all: Vec<lines::Series<'_>> = series
+        .iter()
+        .zip(cols.iter())
+        .filter(|(_, (x, _))| !x.is_empty())
+        .map(|((label, _), (x, y))| lines::Series {
+            label,
+            x,
+            y,
+            style: lines::Style::Line,
+        })
+        .collect();
+    if let Some((label, _)) = hline {
+        if x0 < x1 {
+            all.push(lines::Series {
+                label,
+                x: &hx,
+                y: &hy,
+                style: lines::Style::Line,
+            });
+        }
     }
-    if let Some(h) = hline {
-        y0 = y0.min(h);
-        y1 = y1.max(h);
+    if all.is_empty() {
+        println!("{}: nothing to plot (no finite points)", path.display());
+        return Ok(());
     }
-    if x0 >= x1 {
-        x1 = x0 + 1.0;
-    }
-    if y0 >= y1 {
-        y1 = y0 + 1.0;
-    }
-    let pad = 0.05 * (y1 - y0);
-    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| ctx(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(75)
-        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-        .map_err(|e| ctx(&e))?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .y_label_formatter(&|v| format!("{v:.3e}"))
-        .draw()
-        .map_err(|e| ctx(&e))?;
-    for (label, colour, data) in series {
-        let colour = *colour;
-        chart
-            .draw_series(LineSeries::new(
-                data.iter().copied(),
-                colour.stroke_width(2),
-            ))
-            .map_err(|e| ctx(&e))?
-            .label(label.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
-    }
-    if let Some(h) = hline {
-        chart
-            .draw_series(LineSeries::new([(x0, h), (x1, h)], BLACK.stroke_width(1)))
-            .map_err(|e| ctx(&e))?
-            .label(format!("{h}"))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| ctx(&e))?;
-    root.present().map_err(|e| ctx(&e))?;
+    lines::plot_svg(path, plot, &all).map_err(|e| format!("{e:#}"))?;
     println!("wrote {}", path.display());
     Ok(())
 }
-
-const MODE_COLOURS: [RGBColor; 4] = [
-    RGBColor(178, 24, 43),
-    RGBColor(33, 102, 172),
-    RGBColor(27, 120, 55),
-    RGBColor(118, 42, 131),
-];
 
 fn print_base(b: &BaseState<f64>, c: &Coefficients<f64>, variant: VariantArg) {
     println!(
@@ -472,10 +453,14 @@ fn print_base(b: &BaseState<f64>, c: &Coefficients<f64>, variant: VariantArg) {
 fn dispersion(a: &DispersionArgs) -> Result<(), String> {
     let (b, c) = base(a.nu0, a.e, &a.common)?;
     let dir = out_dir(&a.common)?;
+    claim(
+        &dir,
+        &["dispersion.csv", "dispersion_re.svg", "dispersion_im.svg"],
+    )?;
     let scan = Scan::new(a.ky_min, a.ky_max, a.points)
         .map_err(|e| format!("--ky-min/--ky-max/--points: {e}"))?;
     print_base(&b, &c, a.common.variant);
-    let path = dir.join("dispersion.csv");
+    let path = file(&dir, "dispersion.csv")?;
     let mut w = csv_writer(&path)?;
     csv_row(
         &mut w,
@@ -523,22 +508,25 @@ fn dispersion(a: &DispersionArgs) -> Result<(), String> {
     };
     let mk = |v: &[Vec<(f64, f64)>; 4]| -> Vec<Series> {
         (0..4)
-            .map(|m| (format!("mode {}", m + 1), MODE_COLOURS[m], v[m].clone()))
+            .map(|m| (format!("mode {}", m + 1), v[m].clone()))
             .collect()
     };
+    let (t_re, t_im) = (title("Re sigma"), title("Im sigma"));
+    let plot = |title, y_label| lines::Plot {
+        title,
+        x_label: "k_y",
+        y_label,
+        log_y: false,
+    };
     line_plot(
-        &dir.join("dispersion_re.svg"),
-        &title("Re sigma"),
-        "k_y",
-        "Re sigma",
+        &file(&dir, "dispersion_re.svg")?,
+        &plot(&t_re, "Re sigma"),
         &mk(&re),
-        Some(0.0),
+        Some(("0", 0.0)),
     )?;
     line_plot(
-        &dir.join("dispersion_im.svg"),
-        &title("Im sigma"),
-        "k_y",
-        "Im sigma",
+        &file(&dir, "dispersion_im.svg")?,
+        &plot(&t_im, "Im sigma"),
         &mk(&im),
         None,
     )?;
@@ -567,6 +555,12 @@ where
         return Err("--ky-min must be >= 0".into());
     }
     let dir = out_dir(common)?;
+    let names = [
+        format!("{name}.csv"),
+        format!("{name}_edges.csv"),
+        format!("{name}.svg"),
+    ];
+    claim(&dir, &names.iter().map(String::as_str).collect::<Vec<_>>())?;
     // Validate every column's base state once, before the threads start.
     let cols: Vec<(BaseState<f64>, Coefficients<f64>)> = (0..nx)
         .map(|i| make(centre(p0, p1, nx, i)))
@@ -588,7 +582,7 @@ where
     if failed > 0 {
         eprintln!("warning: {failed} cells failed (eigenvalue error), drawn grey");
     }
-    let path = dir.join(format!("{name}.csv"));
+    let path = file(&dir, format!("{name}.csv"))?;
     let mut w = csv_writer(&path)?;
     csv_row(&mut w, &path, [par_name, "ky", "growth_over_a"])?;
     for (idx, v) in vals.iter().enumerate() {
@@ -613,7 +607,7 @@ where
         let peak = most_unstable(c, 0.0, &scan).ok();
         (bands, peak, b.a)
     });
-    let path = dir.join(format!("{name}_edges.csv"));
+    let path = file(&dir, format!("{name}_edges.csv"))?;
     let mut w = csv_writer(&path)?;
     csv_row(
         &mut w,
@@ -661,7 +655,7 @@ where
         )?;
     }
     csv_done(w, &path)?;
-    let svg = dir.join(format!("{name}.svg"));
+    let svg = file(&dir, format!("{name}.svg"))?;
     heatmap::write_svg(
         &svg,
         &Heatmap {
@@ -719,6 +713,7 @@ fn map(a: &MapArgs) -> Result<(), String> {
     check_grid("e", a.e_min, a.e_max, a.nx)?;
     check_grid("nu0", a.nu_min, a.nu_max, a.ny)?;
     let dir = out_dir(&a.common)?;
+    claim(&dir, &["map_e_nu.csv", "map_e_nu.svg"])?;
     let mut cells = Vec::with_capacity(a.nx * a.ny);
     for j in 0..a.ny {
         for i in 0..a.nx {
@@ -747,7 +742,7 @@ fn map(a: &MapArgs) -> Result<(), String> {
         a.ky,
         vals.len()
     );
-    let path = dir.join("map_e_nu.csv");
+    let path = file(&dir, "map_e_nu.csv")?;
     let mut w = csv_writer(&path)?;
     csv_row(&mut w, &path, ["e", "nu0", "ky", "growth_over_a"])?;
     for (idx, v) in vals.iter().enumerate() {
@@ -769,7 +764,7 @@ fn map(a: &MapArgs) -> Result<(), String> {
         a.ky,
         a.common.variant.name()
     );
-    let svg = dir.join("map_e_nu.svg");
+    let svg = file(&dir, "map_e_nu.svg")?;
     heatmap::write_svg(
         &svg,
         &Heatmap {
@@ -805,6 +800,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
         return Err("no shear (e = 1): strains are undefined".into());
     }
     let dir = out_dir(&a.common)?;
+    claim(&dir, &["kelvin.csv"])?;
     print_base(&b, &c, a.common.variant);
     let times: Vec<f64> = strains.iter().map(|s| s / b.a).collect();
     let opts = OdeOptions::new(a.rtol, a.rtol * 1e-2);
@@ -831,7 +827,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
     if failed > 0 {
         eprintln!("warning: {failed} modes failed to integrate, drawn grey");
     }
-    let path = dir.join("kelvin.csv");
+    let path = file(&dir, "kelvin.csv")?;
     let mut w = csv_writer(&path)?;
     csv_row(
         &mut w,
@@ -916,7 +912,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                 a.e,
                 a.common.variant.name()
             );
-            let svg = dir.join(format!("kelvin_{what}_strain{s}.svg"));
+            let svg = file(&dir, format!("kelvin_{what}_strain{s}.svg"))?;
             heatmap::write_svg(
                 &svg,
                 &Heatmap {
@@ -947,9 +943,10 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
         return Err("--nu0: give at least one area fraction".into());
     }
     let dir = out_dir(&a.common)?;
+    claim(&dir, &["channel.csv", "channel.svg"])?;
     let scan =
         Scan::new(1e-3, a.ky_max, a.ky_points).map_err(|e| format!("--ky-max/--ky-points: {e}"))?;
-    let path = dir.join("channel.csv");
+    let path = file(&dir, "channel.csv")?;
     let mut w = csv_writer(&path)?;
     csv_row(
         &mut w,
@@ -966,13 +963,7 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
     )?;
     let n_thr = threads(&a.common);
     let mut series = Vec::new();
-    let colours = [
-        MODE_COLOURS[0],
-        MODE_COLOURS[1],
-        MODE_COLOURS[2],
-        MODE_COLOURS[3],
-    ];
-    for (ni, &nu0) in a.nu0.iter().enumerate() {
+    for &nu0 in a.nu0.iter() {
         let es: Vec<f64> = (0..a.points)
             .map(|i| centre(a.e_min, a.e_max, a.points, i))
             .collect();
@@ -1026,19 +1017,24 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
                 first.1, first.0, last.1, last.0, a.delta
             );
         }
-        series.push((format!("nu0 = {nu0}"), colours[ni % colours.len()], pts));
+        series.push((format!("nu0 = {nu0}"), pts));
     }
     csv_done(w, &path)?;
+    let title = format!(
+        "critical channel height (k_x = 0 modes, {} L)",
+        a.common.variant.name()
+    );
+    let hl = format!("Delta = {}", a.delta);
     line_plot(
-        &dir.join("channel.svg"),
-        &format!(
-            "critical channel height (k_x = 0 modes, {} L)",
-            a.common.variant.name()
-        ),
-        "e",
-        "Delta_c",
+        &file(&dir, "channel.svg")?,
+        &lines::Plot {
+            title: &title,
+            x_label: "e",
+            y_label: "Delta_c",
+            log_y: true,
+        },
         &series,
-        Some(a.delta),
+        Some((&hl, a.delta)),
     )?;
     Ok(())
 }
@@ -1054,6 +1050,7 @@ mod tests {
             variant: VariantArg::Derived,
             out: PathBuf::from("unused"),
             threads: 1,
+            force: true,
         };
         let (_, c) = base(0.3, 0.7, &common).unwrap();
         let cell = |i: usize| growth(&c, 0.01 * (i % 7) as f64, 0.002 + 0.01 * i as f64).unwrap();
@@ -1073,6 +1070,7 @@ mod tests {
             variant: VariantArg::Derived,
             out: std::env::temp_dir().join(format!("granshear-stab-{tag}-{}", std::process::id())),
             threads: 2,
+            force: true,
         }
     }
 
@@ -1173,6 +1171,7 @@ mod tests {
             variant: VariantArg::Derived,
             out: PathBuf::from("unused"),
             threads: 1,
+            force: true,
         };
         assert!(base(0.12, 0.798, &common).unwrap_err().contains("theta0"));
         assert!(check_grid("e", 1.0, 0.5, 10).is_err());
