@@ -670,7 +670,8 @@ where
             values: &vals,
             colours: ColourMap::Diverging,
         },
-    )?;
+    )
+    .map_err(|e| format!("{e:#}"))?;
     println!("wrote {}", svg.display());
     Ok(())
 }
@@ -779,7 +780,8 @@ fn map(a: &MapArgs) -> Result<(), String> {
             values: &vals,
             colours: ColourMap::Diverging,
         },
-    )?;
+    )
+    .map_err(|e| format!("{e:#}"))?;
     println!("wrote {}", svg.display());
     Ok(())
 }
@@ -927,7 +929,8 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                     values: vals,
                     colours: ColourMap::Diverging,
                 },
-            )?;
+            )
+            .map_err(|e| format!("{e:#}"))?;
             println!("wrote {}", svg.display());
         }
     }

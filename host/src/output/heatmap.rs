@@ -8,6 +8,7 @@
 //! the scale is drawn on the right. Cells are quantised to 255 colours and runs of equal colour
 //! along x are merged into one rectangle, which keeps a 256 x 256 map's SVG small.
 
+use anyhow::{bail, Result};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -112,17 +113,17 @@ fn level(map: ColourMap, v: f64, lo: f64, hi: f64) -> Option<usize> {
 }
 
 /// Writes the map as an SVG file (900 x 700 px).
-pub fn write_svg(path: &Path, map: &Heatmap<'_>) -> Result<(), String> {
+pub fn write_svg(path: &Path, map: &Heatmap<'_>) -> Result<()> {
     if map.values.len() != map.nx * map.ny || map.nx == 0 || map.ny == 0 {
-        return Err(format!(
-            "heatmap {}: {} values for a {} x {} grid",
+        bail!(
+            "internal: heatmap {}: {} values for a {} x {} grid",
             path.display(),
             map.values.len(),
             map.nx,
             map.ny
-        ));
+        );
     }
-    let ctx = |e: &dyn std::fmt::Display| format!("drawing {}: {e}", path.display());
+    let ctx = |e: &dyn std::fmt::Display| anyhow::anyhow!("plot {}: {e}", path.display());
     let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| ctx(&e))?;
     let (main, bar) = root.split_horizontally(760);
