@@ -13,6 +13,7 @@ use granshear_kernel::theory::stability::{BaseState, Coefficients, Cx, Mat4, Var
 use granshear_kernel::Real;
 
 const NU0: f64 = 0.12;
+const PI: f64 = core::f64::consts::PI;
 const E: f64 = 0.798;
 
 fn coeffs(nu0: f64, e: f64, theta0: f64) -> (BaseState<f64>, Coefficients<f64>) {
@@ -284,5 +285,48 @@ fn characteristic_polynomial_closed_form_and_residuals() {
         for w in s.values.windows(2) {
             assert!(w[0].re >= w[1].re);
         }
+    }
+}
+
+#[test]
+fn printed_variant_differs_only_where_docs_stability_md_says() {
+    // Rows 1-3 agree up to the printed advection -i a k_x on the diagonal; row 4 differs
+    // (alpha1, alpha2, w; +i a k_x on its diagonal).
+    let b = BaseState::new(NU0, E, 1.3).unwrap();
+    let d = Coefficients::new(&b, Variant::Derived);
+    let p = Coefficients::new(&b, Variant::Printed);
+    for &(kx, ky) in &[(0.0, 0.4), (0.3, -0.2)] {
+        let (md, mp) = (d.matrix(kx, ky), p.matrix(kx, ky));
+        for r in 0..3 {
+            for c in 0..4 {
+                let adv = if r == c {
+                    Cx::imag(-b.a * kx)
+                } else {
+                    Cx::ZERO
+                };
+                // Same formulas evaluated the same way: exact (one extra subtraction).
+                assert!((mp[r][c] - (md[r][c] + adv)).abs() <= 1e-15 * (1.0 + md[r][c].abs()));
+            }
+        }
+    }
+    // The printed alpha2 is minus the derived one (docs/stability.md, sec. 5).
+    assert!((p.alpha2 + d.alpha2).abs() < 1e-15);
+    let t = b.transport;
+    let want_w = (-0.75 * (PI / 2.0).sqrt() * (1.0 - E) * t.eta.v * 1.3 - 2.0 * t.p.v * 1.3) / NU0;
+    assert!((p.w - want_w).abs() < 1e-14);
+}
+
+#[test]
+fn the_operator_is_generic_over_f32() {
+    // f32 through the same code: eigenvalues agree with f64 to single precision relative to
+    // |L| (~4 here), i.e. ~1e-6 absolute after the rounding of the inputs.
+    let b32 = BaseState::<f32>::new(0.4, 0.798, 1.0).unwrap();
+    let c32 = Coefficients::new(&b32, Variant::Derived);
+    let (_, c64) = coeffs(0.4, 0.798, 1.0);
+    let s32 = spectrum(&c32, 0.0, 0.5).unwrap();
+    let s64 = spectrum(&c64, 0.0, 0.5).unwrap();
+    for (a, b) in s32.values.iter().zip(s64.values.iter()) {
+        let d = Cx::new(f64::from(a.re) - b.re, f64::from(a.im) - b.im);
+        assert!(d.abs() < 1e-5, "{a:?} vs {b:?}");
     }
 }

@@ -472,7 +472,7 @@ fn dispersion(a: &DispersionArgs) -> Result<(), String> {
     let mut re: [Vec<(f64, f64)>; 4] = Default::default();
     let mut im: [Vec<(f64, f64)>; 4] = Default::default();
     let mut worst = 0.0f64;
-    for i in 0..scan.points {
+    for i in 0..scan.points() {
         let ky = scan.k(i);
         let s = spectrum(&c, a.kx, ky).map_err(|e| format!("eigenvalues at k_y = {ky}: {e}"))?;
         worst = worst.max(s.residual);

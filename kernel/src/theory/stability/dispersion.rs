@@ -51,14 +51,14 @@ impl From<EigenError> for ScanError {
 }
 
 /// A uniform grid of wavenumbers, `k_i = k_min + (k_max - k_min) i / (points - 1)`.
+///
+/// Built only through [`Scan::new`], which checks `0 <= k_min < k_max`, finite, and
+/// `points >= 2`; the scans rely on these invariants.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Scan<R> {
-    /// Lower end (>= 0).
-    pub k_min: R,
-    /// Upper end (> k_min).
-    pub k_max: R,
-    /// Number of grid points (>= 2).
-    pub points: u32,
+    k_min: R,
+    k_max: R,
+    points: u32,
 }
 
 impl<R: Real> Scan<R> {
@@ -72,6 +72,18 @@ impl<R: Real> Scan<R> {
             k_max,
             points,
         })
+    }
+    /// Lower end.
+    pub fn k_min(&self) -> R {
+        self.k_min
+    }
+    /// Upper end.
+    pub fn k_max(&self) -> R {
+        self.k_max
+    }
+    /// Number of grid points (>= 2).
+    pub fn points(&self) -> u32 {
+        self.points
     }
     /// The i-th grid point.
     pub fn k(&self, i: u32) -> R {
