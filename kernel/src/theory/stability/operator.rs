@@ -93,6 +93,19 @@ pub struct BaseState<R> {
 impl<R: Real> BaseState<R> {
     /// The uniform state of area fraction `nu0` in (0, close packing], restitution `e` in
     /// [0, 1] (bare or e_eff) and temperature `theta0` > 0.
+    ///
+    /// ```
+    /// use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
+    /// use granshear_kernel::theory::stability::dispersion::spectrum;
+    /// let b = BaseState::new(0.12f64, 0.798, 1.0).unwrap();
+    /// assert!((b.a - 0.133_252_196_5).abs() < 1e-10);
+    /// let c = Coefficients::new(&b, Variant::Derived);
+    /// // alpha2 = -2 (1-e) eta0 theta0^(1/2) / nu0: a uniform temperature perturbation decays.
+    /// assert!((c.alpha2 + 0.042_547_714_7).abs() < 1e-10);
+    /// // k = 0: three conserved modes (0) and the thermal mode alpha2, sorted largest first.
+    /// let s = spectrum(&c, 0.0, 0.0).unwrap();
+    /// assert!((s.values[3].re - c.alpha2).abs() < 1e-12);
+    /// ```
     pub fn new(nu0: R, e: R, theta0: R) -> Result<Self, BaseError> {
         let jr = coeffs::Coefficients::new(e).map_err(|_| BaseError::Restitution)?;
         if !(nu0 > R::ZERO && nu0 <= R::from_f64(CLOSE_PACKING)) {
