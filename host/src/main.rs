@@ -2,6 +2,9 @@
 
 mod bench;
 mod cli;
+mod output;
+mod stability;
+mod steady;
 
 use clap::Parser;
 

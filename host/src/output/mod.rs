@@ -1,0 +1,12 @@
+//! Shared output helpers of the host: result folders, CSV tables and x-y plots.
+//!
+//! - [`dir`]: an output folder that refuses to overwrite existing results unless forced.
+//! - [`table`]: CSV columns in and out (the `csv` crate), with errors naming file, line, column.
+//! - [`lines`]: x-y plots (lines and points) as SVG (the `plotters` crate).
+//! - [`heatmap`]: colour maps of a scalar on a regular grid as SVG (diverging around zero, or
+//!   sequential), with a colour bar.
+
+pub mod dir;
+pub mod heatmap;
+pub mod lines;
+pub mod table;
