@@ -24,9 +24,9 @@
 //! speed of each wall U/2 = 1, time unit 2 sigma / U. Discs have I = m sigma^2 / 8.
 //! The shear direction is x (periodic), the gradient direction y; the walls sit at
 //! y = -Delta/2 (moving at -U/2) and y = +Delta/2 (moving at +U/2).
-//! The granular temperature is theta = <|c - u|^2>, the mean squared 2D velocity fluctuation
+//! The granular temperature is theta = `<|c - u|^2>`, the mean squared 2D velocity fluctuation
 //! (twice the per-degree-of-freedom temperature), so that P_yy = p(nu) theta and, dilute,
-//! p = nu theta / 2. The rotational temperature is theta_rot = (I/m) <(omega - <omega>)^2>,
+//! p = nu theta / 2. The rotational temperature is theta_rot = (I/m) `<(omega - <omega>)^2>`,
 //! the rotational analogue with the same energy scale (E_rot per particle = m theta_rot / 2).
 //! Profiles are binned in y into slabs; slab k spans [y_lo + k h, y_lo + (k+1) h).
 #![no_std]

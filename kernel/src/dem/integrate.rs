@@ -24,10 +24,10 @@
 //!
 //! The pair loop visits the rows of the half neighbour list in index order, and row k only
 //! touches discs k and j > k. So when row i is done, disc i's force is final and no later row
-//! reads disc i: the loop finishes disc i right there ([`Update::finish`]), while its data are in
+//! reads disc i: the loop finishes disc i right there (`Update::finish`), while its data are in
 //! cache, instead of in a second pass over all arrays. Each finish also stores the force as the
 //! "previous" force and zeroes the accumulator for the next step. Adams-Bashforth-2 is then one
-//! pass per step; velocity Verlet needs its drift ([`vv_drift`]) as a second pass, because the
+//! pass per step; velocity Verlet needs its drift (`vv_drift`) as a second pass, because the
 //! state between steps must be the physical x(t), v(t).
 
 use super::boundary::Images;

@@ -1,9 +1,9 @@
 //! Observables into caller-provided storage: energies, momentum, binned y-profiles, and the
 //! state hash that golden tests pin.
 //!
-//! Conventions (crate docs): theta = <|c - u|^2> with c the disc velocity and u the slab's mean
+//! Conventions (crate docs): theta = `<|c - u|^2>` with c the disc velocity and u the slab's mean
 //! velocity (the full 2D fluctuation, twice the per-degree temperature); theta_rot =
-//! (I/m) <(omega - <omega>)^2>. Slab k of `bins` spans y in [-Delta/2 + k h, -Delta/2 + (k+1) h),
+//! (I/m) `<(omega - <omega>)^2>`. Slab k of `bins` spans y in [-Delta/2 + k h, -Delta/2 + (k+1) h),
 //! h = Delta / bins, and discs are counted by their centres. The area fraction of a slab is
 //! (count) (pi sigma^2 / 4) / (W h) (thesis (4.2) with centre counting).
 //!
@@ -88,11 +88,11 @@ pub struct Slab<R> {
     pub ux: R,
     /// Mean u_y.
     pub uy: R,
-    /// theta = <|c - u|^2>.
+    /// theta = `<|c - u|^2>`.
     pub theta: R,
     /// Mean spin.
     pub omega: R,
-    /// theta_rot = (I/m) <(omega - <omega>)^2>.
+    /// theta_rot = (I/m) `<(omega - <omega>)^2>`.
     pub theta_rot: R,
 }
 
