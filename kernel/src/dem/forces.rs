@@ -8,7 +8,7 @@
 //! accumulated from zero in row order.
 
 use super::boundary::Images;
-use super::contact::{contact, PairKinematics};
+use super::contact::{contact, ContactForce, PairKinematics};
 use super::integrate::{Discs, Update};
 use super::model::Model;
 use super::params::ContactLaw;
@@ -20,6 +20,62 @@ pub(crate) struct Rows<'s, R> {
     pub partner: &'s [u32],
     /// One tangential history per entry (empty for non-rotating models).
     pub history: &'s mut [R],
+}
+
+/// One disc's position, velocity and spin (zero for non-rotating models).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Disc<R> {
+    pub pos: [R; 2],
+    pub vel: [R; 2],
+    pub spin: R,
+}
+
+impl<R: Real> Disc<R> {
+    #[inline(always)]
+    pub fn of<M: Model>(i: usize, pos: &[[R; 2]], vel: &[[R; 2]], spin: &[R]) -> Self {
+        Self {
+            pos: pos[i],
+            vel: vel[i],
+            spin: if M::ROTATION { spin[i] } else { R::ZERO },
+        }
+    }
+}
+
+/// The contact of a listed pair (i = `me`, j = `other`) with its history entry (`None` for
+/// non-rotating models): `None` if they do not touch, and then a stale history is dropped.
+#[inline(always)]
+pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
+    law: &ContactLaw<R>,
+    images: &I,
+    dt: R,
+    me: &Disc<R>,
+    other: &Disc<R>,
+    history: Option<&mut R>,
+) -> Option<ContactForce<R>> {
+    let d2 = law.params().diameter * law.params().diameter;
+    let (dx, dy, dvx_image) =
+        images.image(me.pos[0] - other.pos[0], me.pos[1] - other.pos[1], R::ZERO);
+    if !(dx * dx + dy * dy < d2) {
+        if let Some(h) = history {
+            if *h != R::ZERO {
+                *h = R::ZERO;
+            }
+        }
+        return None;
+    }
+    let k = PairKinematics {
+        dx,
+        dy,
+        dvx: me.vel[0] - other.vel[0] + dvx_image,
+        dvy: me.vel[1] - other.vel[1],
+        spin_sum: me.spin + other.spin,
+    };
+    let u_t = history.as_deref().copied().unwrap_or(R::ZERO);
+    let c = contact::<R, M>(law, &k, u_t, dt)?;
+    if let Some(h) = history {
+        *h = c.u_t;
+    }
+    Some(c)
 }
 
 /// What the loop reports.
@@ -49,35 +105,14 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     let mut out = Sweep::<R>::default();
     let n = d.pos.len();
     let d = &mut d.cut(n, M::ROTATION);
-    let d2 = law.params().diameter * law.params().diameter;
     for i in 0..n {
-        let ([xi, yi], [vxi, vyi]) = (d.pos[i], d.vel[i]);
-        let wi = if M::ROTATION { d.spin[i] } else { R::ZERO };
+        let me = Disc::of::<M>(i, d.pos, d.vel, d.spin);
         let (mut fxi, mut fyi, mut ti) = (R::ZERO, R::ZERO, R::ZERO);
         for p in rows.start[i] as usize..rows.start[i + 1] as usize {
             let j = rows.partner[p] as usize;
-            let [xj, yj] = d.pos[j];
-            let (dx, dy, dvx_image) = images.image(xi - xj, yi - yj, R::ZERO);
-            if !(dx * dx + dy * dy < d2) {
-                if M::ROTATION && rows.history[p] != R::ZERO {
-                    rows.history[p] = R::ZERO;
-                }
-                continue;
-            }
-            let [vxj, vyj] = d.vel[j];
-            let k = PairKinematics {
-                dx,
-                dy,
-                dvx: vxi - vxj + dvx_image,
-                dvy: vyi - vyj,
-                spin_sum: if M::ROTATION { wi + d.spin[j] } else { R::ZERO },
-            };
-            let u_t = if M::ROTATION {
-                rows.history[p]
-            } else {
-                R::ZERO
-            };
-            if let Some(c) = contact::<R, M>(law, &k, u_t, dt) {
+            let other = Disc::of::<M>(j, d.pos, d.vel, d.spin);
+            let history = rows.history.get_mut(p);
+            if let Some(c) = pair_contact::<R, I, M>(law, images, dt, &me, &other, history) {
                 out.touching += 1;
                 fxi += c.fx;
                 fyi += c.fy;
@@ -87,7 +122,6 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
                 if M::ROTATION {
                     ti += c.torque;
                     d.torque[j] += c.torque;
-                    rows.history[p] = c.u_t;
                 }
             }
         }
