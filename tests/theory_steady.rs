@@ -3,7 +3,7 @@
 
 use granshear_kernel::theory::coeffs::Coefficients;
 use granshear_kernel::theory::fit::{fit, FitOptions, FitScratch, Measured};
-use granshear_kernel::theory::steady::{max_eps, Couette, Method, SteadyError};
+use granshear_kernel::theory::steady::{existence_band, Couette, Method, SteadyError};
 use granshear_kernel::theory::uniform::{
     bagnold_prefactor, bagnold_tau, critical_eps, printed_bagnold_prefactor, printed_shear_rate,
     shear_rate, UniformShear,
@@ -172,9 +172,17 @@ fn existence_errors_fire_on_both_sides_of_the_boundary() {
         prob.solve(0.12, Method::Quadrature, 1e-12),
         Err(SteadyError::ElasticLimit)
     );
-    // The boundary in eps for e = 0.798, nu_bar = 0.12: found to 1e-6 relative by bisection.
+    // The band in eps for e = 0.798, nu_bar = 0.12: edges found to 1e-6 relative by bisection.
     let c = Coefficients::new(0.798).unwrap();
-    let (eps_max, _) = max_eps(c, 0.12, H, 0.2, 1e-6).unwrap();
+    let scan: Vec<f64> = (0..12)
+        .map(|k| 1e-6 * 10f64.powf(k as f64 * 5.3 / 11.0))
+        .collect();
+    let band = existence_band(c, 0.12, H, &scan, 1e-6).unwrap().unwrap();
+    let eps_max = band.eps_max;
+    println!(
+        "e = 0.798, nu_bar = 0.12: solutions for eps in [{:e}, {eps_max:e}]",
+        band.eps_min
+    );
     assert!(eps_max > 0.01 && eps_max < 0.1, "eps_max = {eps_max}");
     let at = |eps: f64| {
         Couette::new(c, 1.0, -eps.sqrt(), H)

@@ -13,7 +13,7 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use granshear_kernel::theory::coeffs::{e_eff, Coefficients};
 use granshear_kernel::theory::fit::{fit, FitOptions, FitScratch, Measured};
-use granshear_kernel::theory::steady::{max_eps, Couette, Method, SteadySolution};
+use granshear_kernel::theory::steady::{existence_band, Couette, Method, SteadySolution};
 use granshear_kernel::theory::uniform::critical_eps;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -397,65 +397,103 @@ fn map_es() -> Vec<f64> {
     (0..=49).map(|k| 0.50 + 0.01 * k as f64).collect()
 }
 
-/// eps_max(e) for nu_bar = 0.12 and 0.24, with the dilute eps_c(0) and min_nu eps_c(nu).
-fn existence_table(height: f64) -> Result<(Vec<f64>, [Vec<f64>; 4], u32)> {
+/// Existence band [eps_min, eps_max](e) for nu_bar = 0.12 and 0.24, with the dilute eps_c(0)
+/// and min_nu eps_c(nu). Columns: min/max for 0.12, min/max for 0.24, eps_c(0), min eps_c;
+/// NaN where no scanned eps in [1e-7, 0.2] has a solution.
+/// e values, the six columns, steady solves used, whether any band had a gap.
+type ExistenceTable = (Vec<f64>, [Vec<f64>; 6], u32, bool);
+
+fn existence_table(height: f64) -> Result<ExistenceTable> {
     let es = map_es();
-    let mut cols: [Vec<f64>; 4] = Default::default();
+    // Log-spaced below 0.01, then every 0.0025 up to 0.2 (the upper edge sits near min eps_c).
+    let scan: Vec<f64> = (0..20)
+        .map(|k| 1e-7 * 10f64.powf(5.0 * k as f64 / 20.0))
+        .chain((0..=76).map(|k| 0.01 + 0.0025 * k as f64))
+        .collect();
+    let mut cols: [Vec<f64>; 6] = Default::default();
     let mut solves = 0;
+    let mut gap = false;
     for &e in &es {
         let c = Coefficients::new(e).map_err(|err| anyhow::anyhow!("{err}"))?;
         for (j, nb) in [0.12, 0.24].into_iter().enumerate() {
-            let (m, s) = max_eps(c, nb, height, 0.2, 1e-4)
+            let band = existence_band(c, nb, height, &scan, 1e-4)
                 .map_err(|err| anyhow::anyhow!("existence map at e = {e}, nu_bar = {nb}: {err}"))?;
-            cols[j].push(m);
-            solves += s;
+            match band {
+                Some(b) => {
+                    cols[2 * j].push(b.eps_min);
+                    cols[2 * j + 1].push(b.eps_max);
+                    solves += b.solves;
+                    gap |= b.gap;
+                }
+                None => {
+                    cols[2 * j].push(f64::NAN);
+                    cols[2 * j + 1].push(f64::NAN);
+                    solves += scan.len() as u32;
+                }
+            }
         }
-        cols[2].push(critical_eps(&c, 1e-9));
+        cols[4].push(critical_eps(&c, 1e-9));
         let min_c = (1..=90)
             .map(|k| critical_eps(&c, 0.01 * k as f64))
             .fold(f64::INFINITY, f64::min);
-        cols[3].push(min_c);
+        cols[5].push(min_c);
     }
-    Ok((es, cols, solves))
+    Ok((es, cols, solves, gap))
 }
 
 fn existence_map(out: &OutputDir, height: f64) -> Result<()> {
     let t0 = Instant::now();
-    let (es, cols, solves) = existence_table(height)?;
+    let (es, cols, solves, gap) = existence_table(height)?;
     println!(
-        "existence map: {} e values x 2 nu_bar, {solves} steady solves, {:.2?}",
+        "existence map: {} e values x 2 nu_bar, {solves} steady solves, {:.2?}{}",
         es.len(),
-        t0.elapsed()
+        t0.elapsed(),
+        if gap {
+            " (some bands have gaps: envelope shown)"
+        } else {
+            ""
+        }
     );
-    for k in (0..es.len()).step_by(7) {
+    for k in (0..es.len()).step_by(4) {
         println!(
-            "  e = {:.2}: eps_max(0.12) = {:.4e}, eps_max(0.24) = {:.4e}, eps_c(0) = {:.4e}, min eps_c = {:.4e}",
-            es[k], cols[0][k], cols[1][k], cols[2][k], cols[3][k]
+            "  e = {:.2}: nu_bar 0.12: eps in [{:.3e}, {:.4e}]; nu_bar 0.24: [{:.3e}, {:.4e}]; \
+             eps_c(0) = {:.4e}, min eps_c = {:.4e}",
+            es[k], cols[0][k], cols[1][k], cols[2][k], cols[3][k], cols[4][k], cols[5][k]
         );
     }
     write_columns(
         &out.file("existence.csv")?,
         &[
             "e",
+            "eps_min_nu0.12",
             "eps_max_nu0.12",
+            "eps_min_nu0.24",
             "eps_max_nu0.24",
             "eps_c_dilute",
             "eps_c_min",
         ],
-        &[&es, &cols[0], &cols[1], &cols[2], &cols[3]],
+        &[
+            &es, &cols[0], &cols[1], &cols[2], &cols[3], &cols[4], &cols[5],
+        ],
     )?;
     let thesis = vec![0.06; es.len()];
     plot_svg(
         &out.file("existence.svg")?,
         &Plot {
-            title: &format!("existence of the steady solution, height {height}"),
+            title: &format!("steady solutions exist for eps_min < eps < eps_max (height {height})"),
             x_label: "restitution e",
-            y_label: "largest eps = (tau/p)^2",
-            log_y: false,
+            y_label: "eps = (tau/p)^2",
+            log_y: true,
         },
         &[
             Series {
                 label: "eps_max, nu_bar = 0.12",
+                x: &es,
+                y: &cols[1],
+                style: Style::LinePoints,
+            },
+            Series {
+                label: "eps_min, nu_bar = 0.12",
                 x: &es,
                 y: &cols[0],
                 style: Style::LinePoints,
@@ -463,23 +501,23 @@ fn existence_map(out: &OutputDir, height: f64) -> Result<()> {
             Series {
                 label: "eps_max, nu_bar = 0.24",
                 x: &es,
-                y: &cols[1],
+                y: &cols[3],
                 style: Style::LinePoints,
             },
             Series {
-                label: "eps_c(nu -> 0)",
+                label: "eps_min, nu_bar = 0.24",
                 x: &es,
                 y: &cols[2],
-                style: Style::Line,
+                style: Style::LinePoints,
             },
             Series {
                 label: "min over nu of eps_c(nu)",
                 x: &es,
-                y: &cols[3],
+                y: &cols[5],
                 style: Style::Line,
             },
             Series {
-                label: "thesis: eps > 0.06 fails",
+                label: "thesis: no solution for eps > 0.06",
                 x: &es,
                 y: &thesis,
                 style: Style::Line,
@@ -509,16 +547,107 @@ fn bench(coeffs: Coefficients<f64>, a: &SteadyArgs) -> Result<()> {
             sink += sol.profile.nu0 + nu[90];
         }
         let per = t0.elapsed() / reps;
+        let t1 = Instant::now();
+        let mut iters = 0;
+        for _ in 0..reps {
+            let sol = prob
+                .solve(nu_bar, method, 1e-12)
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            iters = sol.iterations;
+            sink += sol.profile.nu0;
+        }
+        let per_solve = t1.elapsed() / reps;
         println!(
-            "bench {method:?}: steady solve + 181-point fill: {per:.2?} per call ({reps} reps; checksum {sink:.3})"
+            "bench {method:?}: solve with mean constraint {per_solve:.2?} ({iters} centre values); \
+             solve + 181-point fill {per:.2?} ({reps} reps; checksum {sink:.3})"
         );
     }
     let t0 = Instant::now();
-    let (es, _, solves) = existence_table(a.height)?;
+    let (es, _, solves, _) = existence_table(a.height)?;
     println!(
         "bench existence map: {} e x 2 nu_bar, {solves} steady solves, {:.2?}",
         es.len(),
         t0.elapsed()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Wrap {
+        #[command(flatten)]
+        a: SteadyArgs,
+    }
+
+    /// A synthetic run: the model's own profile at p = 0.1, tau = -0.0017 on 180 slabs, written
+    /// at 4 output times with a time-dependent +-1% wiggle that the window average removes.
+    #[test]
+    fn fit_reads_a_run_and_recovers_its_stresses() {
+        let base =
+            std::env::temp_dir().join(format!("granshear-steady-fit-{}", std::process::id()));
+        let run = base.join("run");
+        std::fs::create_dir_all(&run).unwrap();
+        let c = Coefficients::new(0.798).unwrap();
+        let prob = Couette::new(c, 0.1, -0.0017, 180.0).unwrap();
+        let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
+        let (_, nu, th, ux) = solve_on_grid(&prob, 0.12, Method::Quadrature, &y).unwrap();
+        let mut s = String::from("t,y,nu,ux,uy,theta,omega,theta_rot\n");
+        for (ti, t) in [10.0, 20.0, 30.0, 40.0].iter().enumerate() {
+            // Times 30 and 40 form the window (last half); their wiggles cancel.
+            let w = if ti % 2 == 0 { 1.01 } else { 0.99 };
+            for k in 0..180 {
+                s += &format!(
+                    "{t},{},{},{},0,{},0,0\n",
+                    y[k],
+                    nu[k] * w,
+                    ux[k] * w,
+                    th[k] * w
+                );
+            }
+        }
+        std::fs::write(run.join("profiles.csv"), s).unwrap();
+        let out = base.join("out");
+        let w = Wrap::parse_from([
+            "x",
+            "--fit",
+            run.to_str().unwrap(),
+            "--nu-bar",
+            "0.12",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        super::run(&w.a).unwrap();
+        let fit = std::fs::read_to_string(out.join("fit.txt")).unwrap();
+        let get = |key: &str| -> f64 {
+            let line = fit.lines().find(|l| l.starts_with(key)).unwrap();
+            line.split('=').nth(1).unwrap().trim().parse().unwrap()
+        };
+        // Exact data after averaging: the fit tolerance (1e-3, see the kernel's fit test).
+        assert!((get("p ") / 0.1 - 1.0).abs() < 1e-3, "{fit}");
+        assert!((get("tau ") / -0.0017 - 1.0).abs() < 1e-3, "{fit}");
+        for f in [
+            "steady.csv",
+            "dem_window.csv",
+            "nu.svg",
+            "theta.svg",
+            "ux.svg",
+        ] {
+            assert!(out.join(f).exists(), "{f}");
+        }
+        // A second run into the same folder refuses to overwrite.
+        assert!(super::run(&w.a).is_err());
+        // A broken file names its line and column.
+        std::fs::write(
+            run.join("profiles.csv"),
+            "t,y,nu,ux,uy,theta,omega,theta_rot\n1,2,x,0,0,1,0,0\n",
+        )
+        .unwrap();
+        let err = format!("{:#}", read_dem(&run, None).err().unwrap());
+        assert!(err.contains("line 2") && err.contains("'nu'"), "{err}");
+        std::fs::remove_dir_all(&base).unwrap();
+    }
 }

@@ -70,6 +70,21 @@ fn range(vals: impl Iterator<Item = f64>, log: bool) -> Option<(f64, f64)> {
     Some((lo - pad, hi + pad))
 }
 
+/// A compact tick label: plain for moderate magnitudes, scientific otherwise.
+fn tick(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e4).contains(&a) {
+        let s = format!("{v:.1e}");
+        s.replace(".0e", "e")
+    } else {
+        let s = format!("{v:.4}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        s.to_string()
+    }
+}
+
 /// Draws `series` into an SVG file at `path` (800 x 560 px).
 pub fn plot_svg(path: &Path, plot: &Plot<'_>, series: &[Series<'_>]) -> Result<()> {
     for s in series {
@@ -104,6 +119,8 @@ pub fn plot_svg(path: &Path, plot: &Plot<'_>, series: &[Series<'_>]) -> Result<(
                 .configure_mesh()
                 .x_desc(plot.x_label)
                 .y_desc(plot.y_label)
+                .y_label_formatter(&|v: &f64| tick(*v))
+                .x_label_formatter(&|v: &f64| tick(*v))
                 .draw()
                 .map_err(|e| err(&e))?;
             for (i, s) in series.iter().enumerate() {

@@ -128,6 +128,22 @@ impl<R: Real> GaussPanel<R> {
         acc * half * (b - a) * R::HALF
     }
 
+    /// The Legendre expansion of the degree-7 interpolant of the node values `f`:
+    /// `c_j = (2j + 1)/2 sum_k w_k f_k P_j(x_k)` (exact, the rule having degree 15).
+    pub fn legendre(&self, f: &[R; M]) -> Legendre<R> {
+        let mut c = [R::ZERO; M];
+        for ((x, w), fk) in self.x.iter().zip(self.w.iter()).zip(f.iter()) {
+            let p = legendre_values(*x);
+            for (cj, pj) in c.iter_mut().zip(p.iter()) {
+                *cj += *w * *fk * *pj;
+            }
+        }
+        for (j, cj) in c.iter_mut().enumerate() {
+            *cj *= R::from_u32(2 * j as u32 + 1) * R::HALF;
+        }
+        Legendre { c }
+    }
+
     /// Maps `s` in `[a, b]` to `x` in [-1, 1].
     pub fn to_unit(&self, a: R, b: R, s: R) -> R {
         R::TWO * (s - a) / (b - a) - R::ONE
@@ -163,6 +179,43 @@ impl<R: Real> GaussPanel<R> {
     }
 }
 
+/// P_0 .. P_M at x (three-term recurrence).
+#[inline]
+fn legendre_values<R: Real>(x: R) -> [R; M + 1] {
+    let mut p = [R::ZERO; M + 1];
+    p[0] = R::ONE;
+    p[1] = x;
+    for j in 1..M {
+        let jj = R::from_u32(j as u32);
+        p[j + 1] = ((jj + jj + R::ONE) * x * p[j] - jj * p[j - 1]) / (jj + R::ONE);
+    }
+    p
+}
+
+/// A polynomial of degree < M on [-1, 1] as a Legendre series: value and running integral in
+/// O(M) per point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Legendre<R> {
+    /// Coefficients of P_0 .. P_{M-1}.
+    pub c: [R; M],
+}
+
+impl<R: Real> Legendre<R> {
+    /// (p(x), int_{-1}^x p) using int_{-1}^x P_0 = x + 1 and
+    /// int_{-1}^x P_j = (P_{j+1} - P_{j-1}) / (2j + 1).
+    #[inline]
+    pub fn value_and_integral(&self, x: R) -> (R, R) {
+        let p = legendre_values(x);
+        let mut v = self.c[0];
+        let mut i = self.c[0] * (x + R::ONE);
+        for j in 1..M {
+            v += self.c[j] * p[j];
+            i += self.c[j] * (p[j + 1] - p[j - 1]) / R::from_u32(2 * j as u32 + 1);
+        }
+        (v, i)
+    }
+}
+
 impl<R: Real> Default for GaussPanel<R> {
     fn default() -> Self {
         Self::new()
@@ -194,5 +247,11 @@ mod tests {
         let ex = libm::exp(s) - libm::exp(a);
         assert!((q.running_at(a, b, &f, s) - ex).abs() < 1e-8);
         assert!((q.interpolate(&f, q.to_unit(a, b, s)) - libm::exp(s)).abs() < 1e-7);
+        // The Legendre form gives the same polynomial.
+        let l = q.legendre(&f);
+        let x = q.to_unit(a, b, s);
+        let (v, i) = l.value_and_integral(x);
+        assert!((v - q.interpolate(&f, x)).abs() < 1e-13);
+        assert!((i * (b - a) / 2.0 - q.running_at(a, b, &f, s)).abs() < 1e-13);
     }
 }

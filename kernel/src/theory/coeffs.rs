@@ -123,6 +123,26 @@ pub struct Transport<R> {
     pub lambda: Jet<R>,
 }
 
+/// Values only (no jets) of the functions of table 5.1 at one `nu`, plus dp/dnu: the fast path
+/// for solvers that need no second derivatives.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Values<R> {
+    /// g(nu).
+    pub g: R,
+    /// p(nu).
+    pub p: R,
+    /// dp/dnu = 1/2 + (1 + e) d(nu^2 g)/dnu / 2.
+    pub dp: R,
+    /// eta(nu).
+    pub eta: R,
+    /// mu(nu).
+    pub mu: R,
+    /// kappa(nu).
+    pub kappa: R,
+    /// lambda(nu).
+    pub lambda: R,
+}
+
 /// The transport functions of table 5.1 for one restitution coefficient `e`.
 ///
 /// The `e`-dependent prefactors are computed once in [`Coefficients::new`].
@@ -250,6 +270,30 @@ impl<R: Real> Coefficients<R> {
         }
     }
 
+    /// The values of all six functions and dp/dnu at `nu` (same formulas as [`Coefficients::at`],
+    /// evaluated without derivative propagation; equal to `at(nu)` to rounding).
+    #[inline]
+    pub fn values(&self, nu: R) -> Values<R> {
+        let f = R::from_f64;
+        let w = R::ONE - nu;
+        let w2 = w * w;
+        let c16 = f(16.0);
+        let g = (c16 - f(7.0) * nu) / (c16 * w2);
+        let gi = R::ONE / g;
+        let nu2g = nu * nu * g;
+        // (1/nu) d(nu^2 g)/dnu
+        let hq = (f(32.0) - f(21.0) * nu + f(7.0) * nu * nu) / (c16 * w2 * w);
+        Values {
+            g,
+            p: (nu + self.one_e * nu2g) * R::HALF,
+            dp: (R::ONE + self.one_e * nu * hq) * R::HALF,
+            eta: self.eta_c * nu2g,
+            mu: self.mu_c[0] * gi + self.mu_c[1] * nu + self.mu_c[2] * nu2g,
+            kappa: self.kappa_c[0] * gi + self.kappa_c[1] * nu + self.kappa_c[2] * nu2g,
+            lambda: self.lambda_c * (f(4.0) * gi + f(3.0) * self.one_e * nu) * hq,
+        }
+    }
+
     /// Collisional dissipation (5.50):
     /// `chi = (1 - e^2)/(4 sqrt(2 pi)) nu^2 g theta^(1/2) [4 theta - 3 sqrt(pi/2) theta^(1/2) div u]`.
     /// For div u = 0 this is `(1 - e) eta(nu) theta^(3/2)` (6.12).
@@ -296,6 +340,19 @@ mod tests {
         assert!((s.v - h.d / nu).abs() < 1e-13);
         // d/dnu (h'/nu) = h''/nu - h'/nu^2.
         assert!((s.d - (h.dd / nu - h.d / (nu * nu))).abs() < 1e-12);
+    }
+
+    #[test]
+    fn values_match_the_jets() {
+        let c = Coefficients::new(0.798f64).unwrap();
+        for &nu in &[0.0, 0.01, 0.12, 0.5, 0.87] {
+            let (v, t) = (c.values(nu), c.at(nu));
+            // Same formulas, different association: rounding only.
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * (1.0 + b.abs());
+            assert!(close(v.g, t.g.v) && close(v.p, t.p.v) && close(v.dp, t.p.d));
+            assert!(close(v.eta, t.eta.v) && close(v.mu, t.mu.v));
+            assert!(close(v.kappa, t.kappa.v) && close(v.lambda, t.lambda.v));
+        }
     }
 
     #[test]

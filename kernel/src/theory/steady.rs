@@ -52,7 +52,7 @@
 //! packing ([`SteadyError::BeyondPacking`]).
 
 use crate::solve::ode::{Dopri5, OdeError, OdeOptions};
-use crate::solve::quad::{GaussPanel, M};
+use crate::solve::quad::{GaussPanel, Legendre, M};
 use crate::solve::root::{brent, RootError};
 use crate::theory::coeffs::{CoeffError, Coefficients, CLOSE_PACKING};
 use crate::Real;
@@ -231,6 +231,8 @@ pub struct Couette<R> {
     p: R,
     tau: R,
     eps: R,
+    /// -2 tau / sqrt(p).
+    dudy_c: R,
     half: R,
     quad: GaussPanel<R>,
     ode_tol: R,
@@ -297,6 +299,7 @@ impl<R: Real> Couette<R> {
             p,
             tau,
             eps: (tau / p).sq(),
+            dudy_c: -R::TWO * tau / p.sqrt(),
             half: height * R::HALF,
             quad: GaussPanel::new(),
             ode_tol: R::from_f64(1e-12),
@@ -337,14 +340,14 @@ impl<R: Real> Couette<R> {
     /// F, G, du/dy and theta at `nu` (see the module doc for the formulas).
     #[inline]
     pub fn local(&self, nu: R) -> Local<R> {
-        let t = self.c.at(nu);
-        let pn = t.p.v;
+        let t = self.c.values(nu);
+        let pn = t.p;
         let sp = pn.sqrt();
         let p32 = pn * sp;
         Local {
-            f: (t.kappa.v * t.p.d / pn - t.lambda.v) / p32,
-            g: R::TWO * self.eps * sp / t.mu.v - (R::ONE - self.c.e()) * t.eta.v / p32,
-            dudy: -R::TWO * self.tau * sp / (t.mu.v * self.p.sqrt()),
+            f: (t.kappa * t.dp / pn - t.lambda) / p32,
+            g: R::TWO * self.eps * sp / t.mu - (R::ONE - self.c.e()) * t.eta / p32,
+            dudy: self.dudy_c * sp / t.mu,
             theta: self.p / pn,
         }
     }
@@ -754,15 +757,18 @@ impl<R: Real> Couette<R> {
             Method::Quadrature => {
                 let q = &self.quad;
                 let mut visit = |pn: &Panel<R>| {
+                    let dy = q.legendre(&pn.dyds);
+                    let du = q.legendre(&pn.duds);
+                    let hw = (pn.b - pn.a) * R::HALF;
                     for k in 0..n {
                         let ay = y[k].abs().min(pn.y_b);
                         let is_last = pn.y_b >= self.half * (R::ONE - R::from_f64(1e-13));
                         if !(ay >= pn.y_a && (ay < pn.y_b || (is_last && ay <= pn.y_b))) {
                             continue;
                         }
-                        let s = self.invert_panel(q, pn, ay);
-                        let u = pn.u_a + q.running_at(pn.a, pn.b, &pn.duds, s);
-                        let v = pn.var.map(nu0, s).0;
+                        let z = self.invert_panel(pn, &dy, ay);
+                        let u = pn.u_a + du.value_and_integral(z).1 * hw;
+                        let v = pn.var.map(nu0, pn.a + (z + R::ONE) * hw).0;
                         nu[k] = v;
                         theta[k] = self.p / self.c.p(v).v;
                         ux[k] = if y[k] < R::ZERO { -u } else { u };
@@ -774,86 +780,142 @@ impl<R: Real> Couette<R> {
     }
 
     /// Solves y_a + int_a^x interp(dy/dx) = target for x in the panel (Newton + bisection on
-    /// t in [0, 1], x = a + t (b - a)).
-    fn invert_panel(&self, q: &GaussPanel<R>, pn: &Panel<R>, target: R) -> R {
+    /// the unit variable z in [-1, 1], x = a + (z + 1)(b - a)/2); returns z.
+    fn invert_panel(&self, pn: &Panel<R>, dy: &Legendre<R>, target: R) -> R {
         if target <= pn.y_a {
-            return pn.a;
+            return -R::ONE;
         }
-        let w = pn.b - pn.a;
-        let (mut lo, mut hi) = (R::ZERO, R::ONE);
-        let mut t = (target - pn.y_a) / (pn.y_b - pn.y_a);
+        let hw = (pn.b - pn.a) * R::HALF;
+        let (mut lo, mut hi) = (-R::ONE, R::ONE);
+        let mut z = R::TWO * (target - pn.y_a) / (pn.y_b - pn.y_a) - R::ONE;
+        let r_tol = R::from_f64(4.0) * R::EPSILON * target.abs().max(pn.y_b.abs());
         for _ in 0..50 {
-            let x = pn.a + t * w;
-            let r = pn.y_a + q.running_at(pn.a, pn.b, &pn.dyds, x) - target;
-            if r > R::ZERO {
-                hi = t;
-            } else {
-                lo = t;
+            let (v, i) = dy.value_and_integral(z);
+            let r = pn.y_a + i * hw - target;
+            if r.abs() <= r_tol {
+                return z;
             }
-            let d = q.interpolate(&pn.dyds, R::TWO * t - R::ONE) * w;
-            let newton = t - r / d;
+            if r > R::ZERO {
+                hi = z;
+            } else {
+                lo = z;
+            }
+            let d = v * hw;
+            let newton = z - r / d;
             let next = if newton > lo && newton < hi && d > R::ZERO {
                 newton
             } else {
                 (lo + hi) * R::HALF
             };
-            if (next - t).abs() <= R::from_f64(4.0) * R::EPSILON {
-                return pn.a + next * w;
+            if (next - z).abs() <= R::from_f64(4.0) * R::EPSILON {
+                return next;
             }
-            t = next;
+            z = next;
         }
-        pn.a + t * w
+        z
     }
 }
 
-/// The largest eps for which a steady single-cluster solution with mean `nu_bar` exists in a
-/// channel of height `height`, found by bisection on eps in (0, eps_hi) to relative `rtol`.
-/// Returns (eps_max, solves used). Only eps matters for the density profile (module doc), so
-/// p = 1 is used internally.
-pub fn max_eps<R: Real>(
+/// The range of eps = (tau/p)^2 with a steady single-cluster solution of mean `nu_bar` in a
+/// channel of height `height`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExistenceBand<R> {
+    /// Smallest eps with a solution (the scan's lower end if solutions exist all the way down).
+    pub eps_min: R,
+    /// Largest eps with a solution.
+    pub eps_max: R,
+    /// `true` if the scan saw a gap (non-existence between two existing eps): the band is then
+    /// only the outer envelope.
+    pub gap: bool,
+    /// Steady solves used.
+    pub solves: u32,
+}
+
+/// Does a solution exist at eps? Existence failures are `Ok(false)`, other errors propagate.
+fn exists<R: Real>(
     c: Coefficients<R>,
     nu_bar: R,
     height: R,
-    eps_hi: R,
+    eps: R,
+) -> Result<bool, SteadyError<R>> {
+    let prob = Couette::new(c, R::ONE, -eps.sqrt(), height)?;
+    match prob.solve(nu_bar, Method::Quadrature, R::from_f64(1e-10)) {
+        Ok(_) => Ok(true),
+        Err(SteadyError::ShearTooStrong { .. })
+        | Err(SteadyError::TurningPoint { .. })
+        | Err(SteadyError::BeyondPacking { .. })
+        | Err(SteadyError::NoConvergence { .. })
+        | Err(SteadyError::PanelLimit) => Ok(false),
+        Err(e) => Err(e),
+    }
+}
+
+/// Maps where a steady solution exists in eps for one (e, nu_bar, height): a scan over the
+/// caller's ascending `scan` points, then bisection (geometric) of both edges to relative `rtol`.
+/// Returns `Ok(None)` when no scanned eps has a solution. A band narrower than the scan spacing
+/// can be missed: give a dense scan where the edges are expected (near min eps_c). Only eps
+/// matters for the density profile (module doc), so p = 1 is used internally.
+pub fn existence_band<R: Real>(
+    c: Coefficients<R>,
+    nu_bar: R,
+    height: R,
+    scan: &[R],
     rtol: R,
-) -> Result<(R, u32), SteadyError<R>> {
-    let exists = |eps: R| -> Result<bool, SteadyError<R>> {
-        let prob = Couette::new(c, R::ONE, -eps.sqrt(), height)?;
-        match prob.solve(nu_bar, Method::Quadrature, R::from_f64(1e-10)) {
-            Ok(_) => Ok(true),
-            Err(SteadyError::ShearTooStrong { .. })
-            | Err(SteadyError::TurningPoint { .. })
-            | Err(SteadyError::BeyondPacking { .. })
-            | Err(SteadyError::NoConvergence { .. })
-            | Err(SteadyError::PanelLimit) => Ok(false),
-            Err(e) => Err(e),
-        }
-    };
+) -> Result<Option<ExistenceBand<R>>, SteadyError<R>> {
     if c.e() >= R::ONE {
         return Err(SteadyError::ElasticLimit);
     }
-    let mut lo = R::ZERO;
-    let mut hi = eps_hi;
+    let ascending = scan.windows(2).all(|w| w[0] < w[1]);
+    if !(ascending && scan.iter().all(|e| *e > R::ZERO) && rtol > R::ZERO) {
+        return Err(SteadyError::InvalidShearStress);
+    }
     let mut solves = 0u32;
-    // Start from a small eps that must exist (G < 0 everywhere for eps << eps_c).
-    let mut probe = eps_hi * R::from_f64(1e-3);
-    solves += 1;
-    if !exists(probe)? {
-        return Ok((R::ZERO, solves));
-    }
-    lo = lo.max(probe);
-    solves += 1;
-    if exists(hi)? {
-        return Ok((hi, solves));
-    }
-    while hi - lo > rtol * hi {
-        probe = (lo + hi) * R::HALF;
+    let mut first = None;
+    let mut last = None;
+    let mut gap = false;
+    for (k, eps) in scan.iter().enumerate() {
         solves += 1;
-        if exists(probe)? {
-            lo = probe;
-        } else {
-            hi = probe;
+        if exists(c, nu_bar, height, *eps)? {
+            if let Some(l) = last {
+                if l + 1 != k {
+                    gap = true;
+                }
+            }
+            first = first.or(Some(k));
+            last = Some(k);
         }
     }
-    Ok((lo, solves))
+    let (Some(kf), Some(kl)) = (first, last) else {
+        return Ok(None);
+    };
+    // Bisection in log eps between a failing and an existing scan point.
+    let mut edge = |mut good: R, mut bad: R| -> Result<R, SteadyError<R>> {
+        while (good - bad).abs() > rtol * good.max(bad) {
+            let mid = (good * bad).sqrt();
+            solves += 1;
+            if exists(c, nu_bar, height, mid)? {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        Ok(good)
+    };
+    let pick = |k: usize| scan.get(k).copied().unwrap_or(R::ZERO);
+    let eps_min = if kf == 0 {
+        pick(0)
+    } else {
+        edge(pick(kf), pick(kf - 1))?
+    };
+    let eps_max = if kl + 1 == scan.len() {
+        pick(kl)
+    } else {
+        edge(pick(kl), pick(kl + 1))?
+    };
+    Ok(Some(ExistenceBand {
+        eps_min,
+        eps_max,
+        gap,
+        solves,
+    }))
 }
