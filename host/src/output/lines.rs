@@ -73,7 +73,8 @@ fn range(vals: impl Iterator<Item = f64>, log: bool) -> Option<(f64, f64)> {
 /// A compact tick label: plain for moderate magnitudes, scientific otherwise.
 fn tick(v: f64) -> String {
     let a = v.abs();
-    if a == 0.0 {
+    // Ticks at a rounded zero (e.g. -1.1e-16) read as 0.
+    if a < 1e-12 {
         "0".into()
     } else if !(1e-3..1e4).contains(&a) {
         let s = format!("{v:.1e}");
