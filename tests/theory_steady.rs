@@ -241,4 +241,6 @@ fn fit_recovers_the_stresses_of_a_synthetic_profile() {
     assert!(((f.p - p) / p).abs() < 1e-3, "p = {}", f.p);
     assert!(((f.tau - tau) / tau).abs() < 1e-3, "tau = {}", f.tau);
     assert!(f.residual < 1e-4);
+    // The returned solution is at the fitted stresses (u_x at the wall ~ tau / sqrt(p)).
+    assert!((f.solution.profile.u_wall / sol.profile.u_wall - 1.0).abs() < 1e-3);
 }

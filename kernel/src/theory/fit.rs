@@ -133,7 +133,6 @@ pub struct FitScratch<'a, R> {
 struct Eval<R> {
     s: R,
     q: R,
-    sol: SteadySolution<R>,
 }
 
 /// Fits (p, tau) (and e when `opts.e_range` is set) to `m`, starting from restitution `e`.
@@ -208,7 +207,11 @@ pub fn fit<R: Real>(
     let p = best.q * best.q;
     let tau = tau_sign * eps.sqrt() * p;
     let prob = Couette::new(c, p, tau, opts.height).map_err(FitError::NoSolution)?;
-    let sol = best.sol;
+    // The inner solves ran at p = 1 (same density profile); solve once more at the fitted
+    // stresses so that the returned solution's u_x at the wall is the fitted one.
+    let sol = prob
+        .solve(opts.nu_bar, Method::Quadrature, R::from_f64(1e-12))
+        .map_err(FitError::NoSolution)?;
     prob.fill(
         &sol,
         m.y,
@@ -235,7 +238,7 @@ pub fn fit<R: Real>(
             rms(&scratch.theta[..n], m.theta),
             rms(&scratch.ux[..n], m.ux),
         ],
-        solves: solves + 1,
+        solves: solves + 2,
         solution: sol,
     })
 }
@@ -271,19 +274,31 @@ impl<R: Real> Ctx<'_, '_, R> {
         )?;
         let [wn, wt, wu] = self.w;
         let (mut sn, mut a, mut b, mut cc, mut d) = (R::ZERO, R::ZERO, R::ZERO, R::ZERO, R::ZERO);
-        for k in 0..n {
-            sn += (scratch.nu[k] - self.m.nu[k]).sq();
-            a += scratch.theta[k].sq();
-            b += scratch.theta[k] * self.m.theta[k];
-            cc += scratch.ux[k].sq();
-            d += scratch.ux[k] * self.m.ux[k];
+        let model = || {
+            scratch.nu[..n]
+                .iter()
+                .zip(scratch.theta[..n].iter())
+                .zip(scratch.ux[..n].iter())
+        };
+        let data = || {
+            self.m
+                .nu
+                .iter()
+                .zip(self.m.theta.iter())
+                .zip(self.m.ux.iter())
+        };
+        for (((mn, mt), mu), ((dn, dt), du)) in model().zip(data()) {
+            sn += (*mn - *dn).sq();
+            a += mt.sq();
+            b += *mt * *dt;
+            cc += mu.sq();
+            d += *mu * *du;
         }
         let (a, b, cc, d) = (wt * a, wt * b, wu * cc, wu * d);
         let s_of = |q: R| {
             let mut s = wn * sn;
-            for k in 0..n {
-                s += wt * (q * q * scratch.theta[k] - self.m.theta[k]).sq()
-                    + wu * (q * scratch.ux[k] - self.m.ux[k]).sq();
+            for (((_, mt), mu), ((_, dt), du)) in model().zip(data()) {
+                s += wt * (q * q * *mt - *dt).sq() + wu * (q * *mu - *du).sq();
             }
             s
         };
@@ -320,7 +335,6 @@ impl<R: Real> Ctx<'_, '_, R> {
         Ok(Eval {
             s: best_s,
             q: best_q,
-            sol,
         })
     }
 

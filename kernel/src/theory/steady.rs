@@ -585,7 +585,11 @@ impl<R: Real> Couette<R> {
         let mut pos = first_pos;
         let mut neg = first_pos;
         let mut next = || -> Option<usize> {
-            let take_pos = pos < n && (neg == 0 || y[pos] <= -y[neg - 1]);
+            let take_pos = match (y.get(pos), neg.checked_sub(1).and_then(|i| y.get(i))) {
+                (Some(a), Some(b)) => *a <= -*b,
+                (Some(_), None) => true,
+                _ => false,
+            };
             if take_pos {
                 pos += 1;
                 Some(pos - 1)
@@ -597,16 +601,20 @@ impl<R: Real> Couette<R> {
             }
         };
         while let Some(k) = next() {
-            let ay = y[k].abs();
+            let Some(&yk) = y.get(k) else { break };
+            let ay = yk.abs();
             st.advance_to(&mut rhs, ay).map_err(SteadyError::Ode)?;
             let s = st.y();
             if s[1] > R::ZERO {
                 return Err(SteadyError::TurningPoint { nu: s[0], y: ay });
             }
-            let sign = if y[k] < R::ZERO { -R::ONE } else { R::ONE };
-            nu[k] = s[0];
-            theta[k] = self.p / self.c.p(s[0]).v;
-            ux[k] = sign * s[2];
+            let sign = if yk < R::ZERO { -R::ONE } else { R::ONE };
+            if let (Some(nk), Some(tk), Some(uk)) = (nu.get_mut(k), theta.get_mut(k), ux.get_mut(k))
+            {
+                *nk = s[0];
+                *tk = self.p / self.c.p(s[0]).v;
+                *uk = sign * s[2];
+            }
         }
         let r = st
             .advance_to(&mut rhs, self.half)
@@ -760,18 +768,19 @@ impl<R: Real> Couette<R> {
                     let dy = q.legendre(&pn.dyds);
                     let du = q.legendre(&pn.duds);
                     let hw = (pn.b - pn.a) * R::HALF;
-                    for k in 0..n {
-                        let ay = y[k].abs().min(pn.y_b);
-                        let is_last = pn.y_b >= self.half * (R::ONE - R::from_f64(1e-13));
+                    let is_last = pn.y_b >= self.half * (R::ONE - R::from_f64(1e-13));
+                    let outs = nu.iter_mut().zip(theta.iter_mut()).zip(ux.iter_mut());
+                    for (yk, ((nk, tk), uk)) in y.iter().zip(outs) {
+                        let ay = yk.abs().min(pn.y_b);
                         if !(ay >= pn.y_a && (ay < pn.y_b || (is_last && ay <= pn.y_b))) {
                             continue;
                         }
                         let z = self.invert_panel(pn, &dy, ay);
                         let u = pn.u_a + du.value_and_integral(z).1 * hw;
                         let v = pn.var.map(nu0, pn.a + (z + R::ONE) * hw).0;
-                        nu[k] = v;
-                        theta[k] = self.p / self.c.p(v).v;
-                        ux[k] = if y[k] < R::ZERO { -u } else { u };
+                        *nk = v;
+                        *tk = self.p / self.c.p(v).v;
+                        *uk = if *yk < R::ZERO { -u } else { u };
                     }
                 };
                 self.march(nu0, &mut visit).map(|_| ())
