@@ -247,6 +247,19 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
     let (p, tau, e_used, fit_note) = match &dem {
         None => (a.p.unwrap_or(0.10), a.tau.unwrap_or(-0.0017), e, None),
         Some(d) => {
+            let half = a.height / 2.0;
+            if let Some(bad) = d.y.iter().find(|y| y.abs() > half) {
+                bail!(
+                    "{}: slab at y = {bad} lies outside the channel [-{half}, {half}] of \
+                     --height {}; pass the run's channel height",
+                    a.fit
+                        .as_deref()
+                        .unwrap_or(Path::new(""))
+                        .join("profiles.csv")
+                        .display(),
+                    a.height
+                );
+            }
             let m = Measured {
                 y: &d.y,
                 nu: &d.nu,

@@ -15,8 +15,12 @@
 //!   their own equation of motion, Lees-Edwards), integrators (Adams-Bashforth-2, velocity
 //!   Verlet) and observables.
 //! - [`theory`]: kinetic theory of the sheared granular gas (thesis ch. 5-7): Jenkins-Richman
-//!   transport coefficients, uniform shear, steady Couette flow, linear stability.
-//! - [`solve`]: small numerical tools the theory needs (root finding, quadrature, ODEs).
+//!   transport coefficients, uniform shear, steady Couette flow, linear stability
+//!   ([`theory::coeffs`] with exact nu-derivatives, [`theory::uniform`] and Bagnold,
+//!   [`theory::steady`] by quadrature and shooting, [`theory::fit`] to measured profiles).
+//! - [`solve`]: small numerical tools the theory needs: forward-mode jets, an adaptive
+//!   Dormand-Prince 5(4) on `[R; N]`, Gauss-Legendre panels with a spectral running integral,
+//!   Brent's root finder.
 //!
 //! ## Units and conventions
 //!

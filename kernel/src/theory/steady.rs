@@ -100,7 +100,8 @@ pub enum SteadyError<R> {
     /// e = 1: no dissipation, G(nu) > 0 everywhere, no steady state (thesis sec. 6.4).
     ElasticLimit,
     /// eps = (tau/p)^2 is at or above eps_c(nu0) for every admissible centre: heating beats
-    /// dissipation at the centre, G(nu0) >= 0, no central cluster (thesis sec. 6.4).
+    /// dissipation at the centre, G(nu0) >= 0, no central cluster (thesis sec. 6.4). From
+    /// [`Couette::profile`] (one given centre) the bound is eps_c at that centre.
     ShearTooStrong {
         /// The eps asked for.
         eps: R,
@@ -636,6 +637,25 @@ impl<R: Real> Couette<R> {
     }
 
     /// Iterates nu(0) until the channel mean equals `nu_bar` to `tol` (6.21).
+    ///
+    /// The thesis's fit with rotation (sec. 6.2): e_eff = 0.798, p = 0.10, tau = -0.0017,
+    /// nu_bar = 0.12, Delta = 180:
+    ///
+    /// ```
+    /// use granshear_kernel::theory::coeffs::Coefficients;
+    /// use granshear_kernel::theory::steady::{Couette, Method};
+    /// let c = Coefficients::with_rotation(0.85f64, 0.2).unwrap();
+    /// let prob = Couette::new(c, 0.10, -0.0017, 180.0).unwrap();
+    /// let sol = prob.solve(0.12, Method::Quadrature, 1e-12).unwrap();
+    /// assert!((sol.profile.nu0 - 0.871939).abs() < 1e-6);
+    /// assert!((sol.profile.nu_wall - 0.010909).abs() < 1e-6);
+    /// assert!(sol.mean_residual.abs() < 1e-12);
+    /// let y = [-90.0, 0.0, 45.0, 90.0];
+    /// let (mut nu, mut theta, mut ux) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    /// prob.fill(&sol, &y, &mut nu, &mut theta, &mut ux).unwrap();
+    /// assert!((ux[3] - 0.486800).abs() < 1e-6 && ux[0] == -ux[3]);
+    /// assert!((theta[1] - 3.8147e-3).abs() < 1e-7); // p / p(nu0): cold at the centre
+    /// ```
     pub fn solve(
         &self,
         nu_bar: R,
@@ -927,4 +947,54 @@ pub fn existence_band<R: Real>(
         gap,
         solves,
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn g_is_negative_exactly_below_the_critical_eps() {
+        let c = Coefficients::new(0.798f64).unwrap();
+        for &nu in &[0.01, 0.12, 0.31, 0.6, 0.85] {
+            let probe = Couette::new(c, 1.0, -1e-3, 180.0).unwrap();
+            let ec = probe.critical_eps(nu);
+            let below = Couette::new(c, 1.0, -(0.999 * ec).sqrt(), 180.0).unwrap();
+            let above = Couette::new(c, 1.0, -(1.001 * ec).sqrt(), 180.0).unwrap();
+            assert!(
+                below.local(nu).g < 0.0 && above.local(nu).g > 0.0,
+                "nu = {nu}"
+            );
+            // F > 0: kappa P'/P > 0 and lambda <= 0.
+            assert!(below.local(nu).f > 0.0);
+        }
+    }
+
+    #[test]
+    fn rejects_bad_parameters_and_grids() {
+        let c = Coefficients::new(0.798f64).unwrap();
+        assert_eq!(
+            Couette::new(c, 0.0, -1e-3, 180.0).err(),
+            Some(SteadyError::InvalidPressure)
+        );
+        assert_eq!(
+            Couette::new(c, 0.1, 0.0, 180.0).err(),
+            Some(SteadyError::InvalidShearStress)
+        );
+        let prob = Couette::new(c, 0.1, -0.0017, 180.0).unwrap();
+        let sol = prob.solve(0.12, Method::Quadrature, 1e-12).unwrap();
+        let (mut a, mut b, mut u) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        assert_eq!(
+            prob.fill(&sol, &[0.0, 91.0], &mut a, &mut b, &mut u),
+            Err(SteadyError::InvalidGrid)
+        );
+        assert_eq!(
+            prob.fill(&sol, &[0.0], &mut a, &mut b, &mut u),
+            Err(SteadyError::InvalidGrid)
+        );
+        assert_eq!(
+            prob.solve(0.95, Method::Quadrature, 1e-12).err(),
+            Some(SteadyError::InvalidMeanDensity)
+        );
+    }
 }
