@@ -244,3 +244,42 @@ fn fit_recovers_the_stresses_of_a_synthetic_profile() {
     // The returned solution is at the fitted stresses (u_x at the wall ~ tau / sqrt(p)).
     assert!((f.solution.profile.u_wall / sol.profile.u_wall - 1.0).abs() < 1e-3);
 }
+
+#[test]
+fn fit_can_also_recover_e() {
+    // Synthetic profile at e = 0.798; the fit starts from e = 0.85 and searches e in [0.7, 0.9]
+    // with a coarse tolerance (1e-3 on e and log eps) and a coarse eps scan to keep it fast.
+    let (e, p, tau, nu_bar) = thesis_cases()[0];
+    let prob = Couette::new(Coefficients::new(e).unwrap(), p, tau, H).unwrap();
+    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
+    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
+    let n = y.len();
+    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
+    let m = Measured {
+        y: &y,
+        nu: &nu,
+        theta: &th,
+        ux: &ux,
+    };
+    let (mut a, mut b, mut cc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut scratch = FitScratch {
+        nu: &mut a,
+        theta: &mut b,
+        ux: &mut cc,
+    };
+    let mut opts = FitOptions::new(nu_bar, H);
+    opts.e_range = Some((0.7, 0.9));
+    opts.tol = 1e-3;
+    // A narrower, coarser eps scan: the synthetic optimum (2.9e-4) is well inside.
+    opts.eps_range = (1e-5, 1e-2);
+    opts.eps_scan = 8;
+    let f = fit(0.85, &m, &opts, &mut scratch).unwrap();
+    println!(
+        "fitted e = {}, p = {}, tau = {}, solves {}",
+        f.e, f.p, f.tau, f.solves
+    );
+    // Golden section to 1e-3 relative on e brackets 0.798 within ~1e-3; p within 1e-2.
+    assert!((f.e - e).abs() < 2e-3, "e = {}", f.e);
+    assert!(((f.p - p) / p).abs() < 1e-2, "p = {}", f.p);
+}

@@ -49,6 +49,8 @@ pub struct FitOptions<R> {
     pub weights: Option<[R; 3]>,
     /// Range of eps = (tau/p)^2 searched (default 1e-8 .. 0.1).
     pub eps_range: (R, R),
+    /// Points of the coarse log-eps scan before the golden-section refinement (default 24).
+    pub eps_scan: u32,
     /// Fit e as well, within this range; `None` keeps the given e.
     pub e_range: Option<(R, R)>,
     /// Relative tolerance on log eps and on e (default 1e-6).
@@ -63,6 +65,7 @@ impl<R: Real> FitOptions<R> {
             height,
             weights: None,
             eps_range: (R::from_f64(1e-8), R::from_f64(0.1)),
+            eps_scan: 24,
             e_range: None,
             tol: R::from_f64(1e-6),
         }
@@ -154,7 +157,8 @@ pub fn fit<R: Real>(
         return Err(FitError::ScratchTooSmall);
     }
     let (elo, ehi) = opts.eps_range;
-    if !(elo > R::ZERO && ehi > elo && opts.tol > R::ZERO && ehi.is_finite()) {
+    if !(elo > R::ZERO && ehi > elo && opts.tol > R::ZERO && ehi.is_finite() && opts.eps_scan >= 2)
+    {
         return Err(FitError::BadOptions);
     }
     let sum_sq = |v: &[R]| v.iter().fold(R::ZERO, |a, x| a + *x * *x);
@@ -348,7 +352,7 @@ impl<R: Real> Ctx<'_, '_, R> {
     ) -> Result<(R, Eval<R>), FitError<R>> {
         let (elo, ehi) = self.opts.eps_range;
         let (llo, lhi) = (elo.ln(), ehi.ln());
-        let coarse = 24u32;
+        let coarse = self.opts.eps_scan.max(2);
         let mut best: Option<(u32, Eval<R>)> = None;
         for k in 0..=coarse {
             let le = llo + (lhi - llo) * R::from_u32(k) / R::from_u32(coarse);
