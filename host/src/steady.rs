@@ -390,7 +390,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
         plot_svg(
             &out.file(name)?,
             &Plot {
-                title: &format!("steady Couette flow, nu_bar = {nu_bar}"),
+                title: &format!("steady Couette flow, nu_bar = {nu_bar:.4}"),
                 x_label: "y",
                 y_label: ylab,
                 log_y: log,
