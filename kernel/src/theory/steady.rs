@@ -27,18 +27,21 @@
 //!
 //! By symmetry nu'(0) = 0 (6.17); the centre nu0 = nu(0) is a maximum (a dense cold cluster) when
 //! G(nu0) < 0. The first integral (6.18) is (1/2) (F nu')^2 = I(nu) = int_nu^nu0 (-F G), and
-//! the quadrature (6.20) is y(nu) = int_nu^nu0 F / sqrt(2 I). Both are computed in the variable
-//! s with nu = nu0 - s^2, which removes the inverse-square-root singularity at the centre:
+//! the quadrature (6.20) is y(nu) = int_nu^nu0 F / sqrt(2 I). Near the centre both are computed
+//! in the variable s with nu = nu0 - s^2, which removes the inverse-square-root singularity:
 //!
 //! ```text
 //! dI/ds = 2 s (-F G),   dy/ds = 2 s F / sqrt(2 I),   d(int nu dy)/ds = nu dy/ds,   du/ds = u' dy/ds
 //! ```
 //!
-//! on Gauss-Legendre panels ([`crate::solve::quad`]) sized to 15% of the distance to the
-//! nearest complex singularity (nu = 0 or the pole of g at nu = 1; toward the wall nu shrinks by
-//! 15% per panel), the nested
-//! running integral I taken with the spectral integration matrix (one evaluation per node).
-//! The wall y = Delta/2 is located by Newton's method inside the last panel. The independent
+//! and beyond nu0/2 in nu itself (where nu0 - s^2 would lose a dilute nu's digits to
+//! cancellation). Gauss-Legendre panels ([`crate::solve::quad`]) are sized to 15% of the
+//! distance to the nearest complex singularity (nu = 0, or the pole of g at nu = 1); toward the
+//! wall nu shrinks by 15% per panel. The nested running integral I comes from the spectral
+//! integration matrix (one evaluation per node). The wall y = Delta/2 is located by Newton's
+//! method inside the last panel; output points by Newton on the panel's Legendre interpolant.
+//! Invariants of the march: I > 0 at every node (else [`SteadyError::TurningPoint`]), y and nu
+//! monotone along it. The independent
 //! check ([`Method::Shooting`]) integrates (6.16) as the first-order system
 //! (nu, w = F nu')' = (w/F, G) from the centre with the adaptive Dormand-Prince integrator.
 //! Either way nu0 is iterated (Brent) until the channel mean equals nu_bar (6.21).
