@@ -46,6 +46,7 @@ fn quadrature_and_shooting_agree_and_meet_the_mean() {
                 nq[k],
                 ns[k]
             );
+            // u_x and theta follow from nu algebraically and by one more integral: same bound.
             assert!((uq[k] - us[k]).abs() < 1e-6);
             assert!((tq[k] - ts[k]).abs() < 1e-6 * tq[k]);
         }
@@ -58,7 +59,8 @@ fn quadrature_and_shooting_agree_and_meet_the_mean() {
             "{}",
             check.mean - nu_bar
         );
-        // Symmetry: nu even, u_x odd.
+        // Symmetry: nu even, u_x odd. The two walls are the same computation mirrored, so they
+        // agree to rounding (1e-14).
         assert!((nq[0] - nq[180]).abs() < 1e-14 && (uq[0] + uq[180]).abs() < 1e-14);
     }
 }
@@ -144,9 +146,11 @@ fn uniform_shear_balances_energy_and_bagnold_scales_as_rate_squared() {
             let u = UniformShear::from_shear_rate(&c, nu, 0.01);
             // Exact balance up to rounding of a few operations (1e-14 relative).
             assert!(u.energy_residual(&c).abs() < 1e-14 * (u.tau * u.shear_rate).abs());
+            // Round trip a -> theta -> a: a sqrt of a square, a few ulps of 0.01 (1e-15).
             let back = UniformShear::from_temperature(&c, nu, u.theta);
             assert!((back.shear_rate - 0.01).abs() < 1e-15);
-            // tau / a^2 is the same for every a (Bagnold), and equals -B(nu).
+            // tau / a^2 is the same for every a (Bagnold), and equals -B(nu): both are a few
+            // correctly rounded operations on the same numbers, so 1e-14 relative.
             let b = bagnold_prefactor(&c, nu);
             for &a in &[1e-3f64, 1e-2, 0.1, 1.0] {
                 let s = UniformShear::from_shear_rate(&c, nu, a);
@@ -157,7 +161,8 @@ fn uniform_shear_balances_energy_and_bagnold_scales_as_rate_squared() {
             let k = (2.0 / core::f64::consts::PI).powf(0.25);
             assert!((shear_rate(&c, nu, 0.3) / printed_shear_rate(&c, nu, 0.3) - k).abs() < 1e-14);
             assert!((printed_bagnold_prefactor(&c, nu) / b - k).abs() < 1e-14);
-            // The uniform state's eps is the critical eps of the steady problem.
+            // The uniform state's eps is the critical eps of the steady problem (two algebraically
+            // equal expressions; rounding of ~10 operations: 1e-13).
             assert!(((u.tau / u.p_yy).powi(2) / critical_eps(&c, nu) - 1.0).abs() < 1e-13);
         }
     }
@@ -205,6 +210,7 @@ fn existence_errors_fire_on_both_sides_of_the_boundary() {
     match at(0.2) {
         Err(SteadyError::ShearTooStrong { eps, eps_max }) => {
             assert!((eps - 0.2).abs() < 1e-15); // (sqrt(0.2))^2 rounds
+                                                // The bound is the largest eps_c over the centres tried: between min and max eps_c.
             assert!(eps_max < 0.2 && eps_max > 0.05);
         }
         other => panic!("{other:?}"),
