@@ -3,7 +3,7 @@
 
 use granshear_kernel::theory::coeffs::Coefficients;
 use granshear_kernel::theory::fit::{fit, FitOptions, FitScratch, Measured};
-use granshear_kernel::theory::steady::{max_eps, Couette, Method, SteadyError};
+use granshear_kernel::theory::steady::{existence_band, Couette, Method, SteadyError};
 use granshear_kernel::theory::uniform::{
     bagnold_prefactor, bagnold_tau, critical_eps, printed_bagnold_prefactor, printed_shear_rate,
     shear_rate, UniformShear,
@@ -46,6 +46,7 @@ fn quadrature_and_shooting_agree_and_meet_the_mean() {
                 nq[k],
                 ns[k]
             );
+            // u_x and theta follow from nu algebraically and by one more integral: same bound.
             assert!((uq[k] - us[k]).abs() < 1e-6);
             assert!((tq[k] - ts[k]).abs() < 1e-6 * tq[k]);
         }
@@ -58,7 +59,8 @@ fn quadrature_and_shooting_agree_and_meet_the_mean() {
             "{}",
             check.mean - nu_bar
         );
-        // Symmetry: nu even, u_x odd.
+        // Symmetry: nu even, u_x odd. The two walls are the same computation mirrored, so they
+        // agree to rounding (1e-14).
         assert!((nq[0] - nq[180]).abs() < 1e-14 && (uq[0] + uq[180]).abs() < 1e-14);
     }
 }
@@ -144,9 +146,11 @@ fn uniform_shear_balances_energy_and_bagnold_scales_as_rate_squared() {
             let u = UniformShear::from_shear_rate(&c, nu, 0.01);
             // Exact balance up to rounding of a few operations (1e-14 relative).
             assert!(u.energy_residual(&c).abs() < 1e-14 * (u.tau * u.shear_rate).abs());
+            // Round trip a -> theta -> a: a sqrt of a square, a few ulps of 0.01 (1e-15).
             let back = UniformShear::from_temperature(&c, nu, u.theta);
             assert!((back.shear_rate - 0.01).abs() < 1e-15);
-            // tau / a^2 is the same for every a (Bagnold), and equals -B(nu).
+            // tau / a^2 is the same for every a (Bagnold), and equals -B(nu): both are a few
+            // correctly rounded operations on the same numbers, so 1e-14 relative.
             let b = bagnold_prefactor(&c, nu);
             for &a in &[1e-3f64, 1e-2, 0.1, 1.0] {
                 let s = UniformShear::from_shear_rate(&c, nu, a);
@@ -157,7 +161,8 @@ fn uniform_shear_balances_energy_and_bagnold_scales_as_rate_squared() {
             let k = (2.0 / core::f64::consts::PI).powf(0.25);
             assert!((shear_rate(&c, nu, 0.3) / printed_shear_rate(&c, nu, 0.3) - k).abs() < 1e-14);
             assert!((printed_bagnold_prefactor(&c, nu) / b - k).abs() < 1e-14);
-            // The uniform state's eps is the critical eps of the steady problem.
+            // The uniform state's eps is the critical eps of the steady problem (two algebraically
+            // equal expressions; rounding of ~10 operations: 1e-13).
             assert!(((u.tau / u.p_yy).powi(2) / critical_eps(&c, nu) - 1.0).abs() < 1e-13);
         }
     }
@@ -172,9 +177,17 @@ fn existence_errors_fire_on_both_sides_of_the_boundary() {
         prob.solve(0.12, Method::Quadrature, 1e-12),
         Err(SteadyError::ElasticLimit)
     );
-    // The boundary in eps for e = 0.798, nu_bar = 0.12: found to 1e-6 relative by bisection.
+    // The band in eps for e = 0.798, nu_bar = 0.12: edges found to 1e-6 relative by bisection.
     let c = Coefficients::new(0.798).unwrap();
-    let (eps_max, _) = max_eps(c, 0.12, H, 0.2, 1e-6).unwrap();
+    let scan: Vec<f64> = (0..12)
+        .map(|k| 1e-6 * 10f64.powf(k as f64 * 5.3 / 11.0))
+        .collect();
+    let band = existence_band(c, 0.12, H, &scan, 1e-6).unwrap().unwrap();
+    let eps_max = band.eps_max;
+    println!(
+        "e = 0.798, nu_bar = 0.12: solutions for eps in [{:e}, {eps_max:e}]",
+        band.eps_min
+    );
     assert!(eps_max > 0.01 && eps_max < 0.1, "eps_max = {eps_max}");
     let at = |eps: f64| {
         Couette::new(c, 1.0, -eps.sqrt(), H)
@@ -197,6 +210,7 @@ fn existence_errors_fire_on_both_sides_of_the_boundary() {
     match at(0.2) {
         Err(SteadyError::ShearTooStrong { eps, eps_max }) => {
             assert!((eps - 0.2).abs() < 1e-15); // (sqrt(0.2))^2 rounds
+                                                // The bound is the largest eps_c over the centres tried: between min and max eps_c.
             assert!(eps_max < 0.2 && eps_max > 0.05);
         }
         other => panic!("{other:?}"),
@@ -233,4 +247,45 @@ fn fit_recovers_the_stresses_of_a_synthetic_profile() {
     assert!(((f.p - p) / p).abs() < 1e-3, "p = {}", f.p);
     assert!(((f.tau - tau) / tau).abs() < 1e-3, "tau = {}", f.tau);
     assert!(f.residual < 1e-4);
+    // The returned solution is at the fitted stresses (u_x at the wall ~ tau / sqrt(p)).
+    assert!((f.solution.profile.u_wall / sol.profile.u_wall - 1.0).abs() < 1e-3);
+}
+
+#[test]
+fn fit_can_also_recover_e() {
+    // Synthetic profile at e = 0.798; the fit starts from e = 0.85 and searches e in [0.7, 0.9]
+    // with a coarse tolerance (1e-3 on e and log eps) and a coarse eps scan to keep it fast.
+    let (e, p, tau, nu_bar) = thesis_cases()[0];
+    let prob = Couette::new(Coefficients::new(e).unwrap(), p, tau, H).unwrap();
+    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
+    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
+    let n = y.len();
+    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
+    let m = Measured {
+        y: &y,
+        nu: &nu,
+        theta: &th,
+        ux: &ux,
+    };
+    let (mut a, mut b, mut cc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut scratch = FitScratch {
+        nu: &mut a,
+        theta: &mut b,
+        ux: &mut cc,
+    };
+    let mut opts = FitOptions::new(nu_bar, H);
+    opts.e_range = Some((0.7, 0.9));
+    opts.tol = 1e-3;
+    // A narrower, coarser eps scan: the synthetic optimum (2.9e-4) is well inside.
+    opts.eps_range = (1e-5, 1e-2);
+    opts.eps_scan = 8;
+    let f = fit(0.85, &m, &opts, &mut scratch).unwrap();
+    println!(
+        "fitted e = {}, p = {}, tau = {}, solves {}",
+        f.e, f.p, f.tau, f.solves
+    );
+    // Golden section to 1e-3 relative on e brackets 0.798 within ~1e-3; p within 1e-2.
+    assert!((f.e - e).abs() < 2e-3, "e = {}", f.e);
+    assert!(((f.p - p) / p).abs() < 1e-2, "p = {}", f.p);
 }
