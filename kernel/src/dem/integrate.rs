@@ -63,6 +63,41 @@ impl<R> Discs<'_, R> {
     }
 }
 
+impl<'s, R> Discs<'s, R> {
+    /// Splits off the first `k` discs (`rotation`: the rotational arrays are split too, else
+    /// they are empty).
+    pub fn split(self, k: usize, rotation: bool) -> (Discs<'s, R>, Discs<'s, R>) {
+        let kr = if rotation { k } else { 0 };
+        let (pos, pos_r) = self.pos.split_at_mut(k);
+        let (vel, vel_r) = self.vel.split_at_mut(k);
+        let (force, force_r) = self.force.split_at_mut(k);
+        let (force_prev, force_prev_r) = self.force_prev.split_at_mut(k);
+        let (spin, spin_r) = self.spin.split_at_mut(kr);
+        let (torque, torque_r) = self.torque.split_at_mut(kr);
+        let (torque_prev, torque_prev_r) = self.torque_prev.split_at_mut(kr);
+        (
+            Discs {
+                pos,
+                vel,
+                force,
+                force_prev,
+                spin,
+                torque,
+                torque_prev,
+            },
+            Discs {
+                pos: pos_r,
+                vel: vel_r,
+                force: force_r,
+                force_prev: force_prev_r,
+                spin: spin_r,
+                torque: torque_r,
+                torque_prev: torque_prev_r,
+            },
+        )
+    }
+}
+
 /// What the fused loop does with a disc whose force is final.
 pub(crate) trait Update<R: Real>: Copy {
     /// Finishes free disc i with its total force f and torque t; moves it (wrapping with
