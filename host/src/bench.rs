@@ -5,8 +5,12 @@ use std::time::Instant;
 
 use clap::Args;
 use granshear_kernel::dem::observe::state_hash;
-use granshear_kernel::dem::{Capacity, Frictional, Integrator, Model, Scene, Sim, Smooth};
+use granshear_kernel::dem::{
+    Capacity, Frictional, Integrator, Model, Parallel, Scene, Sim, Smooth,
+};
 use granshear_kernel::rng::Rng;
+
+use crate::threads::Pool;
 
 /// Options of `granshear bench`.
 #[derive(Debug, Args)]
@@ -26,6 +30,10 @@ pub struct BenchArgs {
     /// Only this integrator (ab2 or vv).
     #[arg(long)]
     pub integrator: Option<String>,
+    /// Worker threads for the force computation (0: the fused single-threaded loop; any
+    /// number >= 1 gives bit-identical results, and equal to 0's).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
 }
 
 /// Runs the benchmark and prints one line per configuration.
@@ -59,15 +67,41 @@ fn one<M: Model>(args: &BenchArgs, integrator: Integrator, name: &str) -> Result
         .map_err(|e| format!("bench scene: {e}"))?;
     sim.randomize(&mut Rng::new(1), args.theta)
         .map_err(|e| format!("bench initial state: {e}"))?;
+    let parallel_size = Parallel::<f64>::storage(&cap);
+    let (mut pr, mut pi) = if args.threads > 0 {
+        (
+            vec![0.0; parallel_size.reals],
+            vec![0; parallel_size.indices],
+        )
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let mut parallel = if args.threads > 0 {
+        let pool = Pool::new(args.threads)?;
+        let par = Parallel::new(&cap, &mut pr, &mut pi, 4 * args.threads)
+            .map_err(|e| format!("bench parallel storage: {e}"))?;
+        Some((pool, par))
+    } else {
+        None
+    };
     let start = Instant::now();
     let mut contacts = 0u64;
     for _ in 0..args.steps {
-        contacts += u64::from(sim.step().map_err(|e| format!("bench step: {e}"))?.contacts);
+        let report = match &mut parallel {
+            Some((pool, par)) => sim.step_parallel(par, pool),
+            None => sim.step(),
+        };
+        contacts += u64::from(report.map_err(|e| format!("bench step: {e}"))?.contacts);
     }
     let secs = start.elapsed().as_secs_f64();
     let rate = scene.particles as f64 * args.steps as f64 / secs;
+    let threads = if args.threads == 0 {
+        String::new()
+    } else {
+        format!(" ({} threads)", args.threads)
+    };
     println!(
-        "{} {name}: particle-steps/s: {rate:.4e}  ({} steps in {secs:.2} s, {} rebuilds, {:.1} contacts/step, hash {:#018x})",
+        "{} {name}{threads}: particle-steps/s: {rate:.4e}  ({} steps in {secs:.2} s, {} rebuilds, {:.1} contacts/step, hash {:#018x})",
         M::NAME,
         args.steps,
         sim.clock().rebuilds,

@@ -5,6 +5,7 @@ mod cli;
 mod output;
 mod stability;
 mod steady;
+mod threads;
 
 use clap::Parser;
 
