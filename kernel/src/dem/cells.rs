@@ -66,18 +66,41 @@ impl<R: Real> Grid<R> {
         self.nx * self.ny
     }
 
-    /// The column of x (any x; wrapped periodically).
+    /// The column of x (any x within two box widths of the box; wrapped periodically).
     #[inline]
     pub fn column(&self, x: R) -> usize {
-        let c = (x * self.inv_cx).floor().to_f64() as i64;
-        c.rem_euclid(self.nx as i64) as usize
+        self.wrap_column(cell_index(x * self.inv_cx))
+    }
+
+    /// The unwrapped column index of x.
+    #[inline]
+    pub fn column_index(&self, x: R) -> i64 {
+        cell_index(x * self.inv_cx)
+    }
+
+    /// A column index within two grid widths of the grid, wrapped into 0..nx.
+    #[inline]
+    pub fn wrap_column(&self, mut c: i64) -> usize {
+        let nx = self.nx as i64;
+        if c < 0 {
+            c += nx;
+        }
+        if c < 0 {
+            c += nx;
+        }
+        if c >= nx {
+            c -= nx;
+        }
+        if c >= nx {
+            c -= nx;
+        }
+        c.clamp(0, nx - 1) as usize
     }
 
     /// The row of y, clipped to the grid (a disc outside the walls lands in the edge row).
     #[inline]
     pub fn row(&self, y: R) -> usize {
-        let r = ((y - self.y0) * self.inv_cy).floor().to_f64() as i64;
-        r.clamp(0, self.ny as i64 - 1) as usize
+        cell_index((y - self.y0) * self.inv_cy).clamp(0, self.ny as i64 - 1) as usize
     }
 
     /// Sorts discs 0..n into cells: `cell_of[i]` is the cell of disc i, the members of cell c are
@@ -106,6 +129,22 @@ impl<R: Real> Grid<R> {
             start[c] = start[c - 1];
         }
         start[0] = 0;
+    }
+}
+
+/// floor(v) as an integer for v > -2^20, without a libm call: v + 2^20 is positive, so the
+/// cast truncates it downwards. Near an integer the addition may round v onto it, so a disc
+/// within ~1e-10 of a cell edge may be binned into the next cell; the map v -> index is still
+/// monotone, and the cell list only needs that (a neighbour within [x - r, x + r] is binned
+/// within [index(x - r), index(x + r)]), so binning and search stay consistent.
+#[inline(always)]
+fn cell_index<R: Real>(v: R) -> i64 {
+    const SHIFT: f64 = (1u64 << 20) as f64;
+    let shifted = v.to_f64() + SHIFT;
+    if shifted > 0.0 {
+        shifted as i64 - (1 << 20)
+    } else {
+        -(1 << 20)
     }
 }
 

@@ -60,10 +60,10 @@ impl<R: Real, I: Images<R>> Search<'_, R, I> {
                     }
                 }
                 let xs = xi + shift;
-                let c0 = ((xs - self.cutoff) * g.inv_cx).floor().to_f64() as i64;
-                let c1 = ((xs + self.cutoff) * g.inv_cx).floor().to_f64() as i64;
+                let c0 = g.column_index(xs - self.cutoff);
+                let c1 = g.column_index(xs + self.cutoff);
                 for c in c0..=c1 {
-                    let cell = r as usize * g.nx + c.rem_euclid(g.nx as i64) as usize;
+                    let cell = r as usize * g.nx + g.wrap_column(c);
                     let members =
                         &cell_items[cell_start[cell] as usize..cell_start[cell + 1] as usize];
                     for &j in members {
