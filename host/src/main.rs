@@ -2,6 +2,8 @@
 
 mod bench;
 mod cli;
+mod output;
+mod steady;
 
 use clap::Parser;
 
