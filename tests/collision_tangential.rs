@@ -139,8 +139,11 @@ fn near_the_crossover_the_dem_is_not_walton_curve() {
     //    mu eta_n |v_n| at touch, so the contact slides from the first step; the core then
     //    sets the spring to carry the whole Coulomb force (u_t = -F_t/k_t) although it was not
     //    stretched that far, and the contact keeps sliding until v_t reverses. The spring's
-    //    stored force, charged without work, then drives beta above Walton's plateau (1.16 at
-    //    cot 2, above 1: the tangential motion gains energy from the truncation).
+    //    stored force, charged without work, then drives beta above Walton's plateau, up to
+    //    1.38 at cot 2.45. Any beta > 1 creates energy: for equal discs the tangential kinetic
+    //    energy (M/2) g_t^2 + I w^2 after an impulse J is back at its initial value exactly at
+    //    beta = 1 (A = 3), and no spring-dashpot-Coulomb law can end above it. A DEM-core
+    //    defect, reported; this test pins it so that a fix shows up here.
     // 3. Past cot 2.5 beta drops to ~0.70 and climbs towards beta_0 only slowly; where a step
     //    near the end of contact slides (|F_n| -> 0 as the force changes sign) the stored
     //    spring is truncated to ~0 and beta falls by up to 0.07 (cot 30).

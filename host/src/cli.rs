@@ -18,6 +18,9 @@ pub struct Cli {
 pub enum Command {
     /// Measure particle-steps per second on the thesis scene (single thread).
     Bench(bench::BenchArgs),
+    /// Restitution of the contact law: e, beta_0, Walton's line against two-body DEM collisions
+    /// (thesis ch. 3, fig. 3.3).
+    Collide(crate::collide::CollideArgs),
     /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
     Steady(crate::steady::SteadyArgs),
 }
@@ -27,6 +30,7 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
         None => Err("no default job yet".into()),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Collide(args)) => crate::collide::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
     }
 }

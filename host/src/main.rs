@@ -2,6 +2,7 @@
 
 mod bench;
 mod cli;
+mod collide;
 mod output;
 mod steady;
 

@@ -1,0 +1,592 @@
+//! `granshear collide`: what the contact parameters mean for one collision (thesis ch. 3).
+//!
+//! Prints e, t_c, beta_0, Walton's slope and gamma_0 for the contact law beside the thesis's
+//! printed values, runs two-body collisions through the real DEM
+//! ([`granshear_kernel::collision::experiment`]) over a log-spaced range of cot(gamma), and
+//! writes `collide.csv` (`cot_gamma,beta_sim,beta_theory,e_sim,e_theory,slid`) and `beta.svg`
+//! (beta against cot gamma: Walton's two branches as a line, the DEM as points; thesis fig. 3.3)
+//! into `--out`. `slid` is the fraction of the contact's force evaluations that slid (0: stuck
+//! throughout, 1: slid throughout). `--convergence` instead tabulates the error in e and beta_0
+//! against dt for both integrators, with the cost per collision (`convergence.csv`).
+//!
+//! The contact law comes from flags or from the `[contact]` table of a scene file
+//! (`--scene`): keys `k_n`, `eta_n` (or `e`, a target normal restitution from which eta_n is
+//! derived), `k_t`, `eta_t`, `mu`, and optionally `normal_force = "linear" | "repulsive"`.
+//! Missing keys take the thesis's values; k_t and eta_t default to k_n/4 and eta_n/2 (3.24).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, ValueEnum};
+use granshear_kernel::collision::experiment::{collide, CollisionSetup, Impact, Outcome};
+use granshear_kernel::collision::normal::{eta_n_for, EndOfContact, NormalRestitution};
+use granshear_kernel::collision::tangential::TangentialRestitution;
+use granshear_kernel::dem::{ContactParams, Frictional, Integrator, NormalForce};
+
+use crate::output::dir::OutputDir;
+use crate::output::lines::{plot_svg, Plot, Series, Style};
+use crate::output::table::write_columns;
+
+/// Options of `granshear collide`.
+#[derive(Debug, Args)]
+pub struct CollideArgs {
+    /// Scene file (TOML) whose `[contact]` table gives k_n, eta_n or e, k_t, eta_t, mu
+    /// (and optionally normal_force = "linear" | "repulsive"); conflicts with the contact flags.
+    #[arg(long, value_name = "SCENE.toml", conflicts_with_all = ["k_n", "eta_n", "e", "k_t", "eta_t", "mu", "repulsive"])]
+    pub scene: Option<PathBuf>,
+    /// Normal spring stiffness k_n [default: 3000, thesis (3.24)].
+    #[arg(long)]
+    pub k_n: Option<f64>,
+    /// Normal dashpot eta_n (force per unit normal relative velocity) [default: 3].
+    #[arg(long, conflicts_with = "e")]
+    pub eta_n: Option<f64>,
+    /// Target normal restitution e in (0, 1]: eta_n is derived from it and k_n (for the chosen
+    /// normal force law's end-of-contact criterion).
+    #[arg(long)]
+    pub e: Option<f64>,
+    /// Tangential spring k_t [default: k_n / 4].
+    #[arg(long)]
+    pub k_t: Option<f64>,
+    /// Tangential dashpot eta_t [default: eta_n / 2].
+    #[arg(long)]
+    pub eta_t: Option<f64>,
+    /// Coulomb friction coefficient mu [default: 0.2].
+    #[arg(long)]
+    pub mu: Option<f64>,
+    /// Clamp the normal force at zero (contact ends when the force vanishes) instead of the
+    /// thesis's linear law with its attractive tail (contact ends when the overlap closes).
+    #[arg(long)]
+    pub repulsive: bool,
+    /// Moment of inertia per disc in units of m sigma^2 (0.125: a disc, A = 3; 0.1: the sphere
+    /// value of the thesis's (3.31), A = 7/2).
+    #[arg(long, default_value_t = 0.125)]
+    pub inertia: f64,
+    /// Time integrator.
+    #[arg(long, value_enum, default_value_t = IntegratorArg::Ab2)]
+    pub integrator: IntegratorArg,
+    /// Time steps per contact time t_c (dt = t_c / this; at least 10).
+    #[arg(long, default_value_t = 1000.0)]
+    pub steps_per_contact: f64,
+    /// Contact-point relative speed |G| of the impacts. The line of centres turns by ~0.03 rad
+    /// at speed 1, which moves beta by ~0.02 (docs/restitution.md); at 0.01 it does not matter.
+    #[arg(long, default_value_t = 0.01)]
+    pub speed: f64,
+    /// Smallest cot(gamma) (grazing).
+    #[arg(long, default_value_t = 0.01)]
+    pub cot_min: f64,
+    /// Largest cot(gamma) (near head-on).
+    #[arg(long, default_value_t = 10.0)]
+    pub cot_max: f64,
+    /// Number of log-spaced impacts from --cot-min to --cot-max.
+    #[arg(long, default_value_t = 60)]
+    pub points: usize,
+    /// Output folder.
+    #[arg(long, default_value = "out/collide")]
+    pub out: PathBuf,
+    /// Overwrite existing results in --out.
+    #[arg(long)]
+    pub force: bool,
+    /// Tabulate the error in e and beta_0 against dt (t_c/10 to t_c/1000) for both integrators
+    /// with the cost per collision, into convergence.csv, instead of the cot(gamma) sweep.
+    #[arg(long)]
+    pub convergence: bool,
+}
+
+/// The integrator on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorArg {
+    /// Adams-Bashforth-2 with trapezoid positions (the thesis's scheme).
+    Ab2,
+    /// Velocity Verlet with a predicted velocity for the dashpot.
+    Vv,
+}
+
+impl IntegratorArg {
+    fn kernel(self) -> Integrator {
+        match self {
+            Self::Ab2 => Integrator::AdamsBashforth2,
+            Self::Vv => Integrator::VelocityVerlet,
+        }
+    }
+}
+
+/// The contact law as the user gave it (before eta_n is derived from a target e).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct ContactInput {
+    k_n: Option<f64>,
+    eta_n: Option<f64>,
+    e: Option<f64>,
+    k_t: Option<f64>,
+    eta_t: Option<f64>,
+    mu: Option<f64>,
+    repulsive: bool,
+}
+
+impl ContactInput {
+    fn from_args(a: &CollideArgs) -> Self {
+        Self {
+            k_n: a.k_n,
+            eta_n: a.eta_n,
+            e: a.e,
+            k_t: a.k_t,
+            eta_t: a.eta_t,
+            mu: a.mu,
+            repulsive: a.repulsive,
+        }
+    }
+
+    /// Reads the `[contact]` table of a scene file.
+    fn from_scene(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read scene file {}", path.display()))?;
+        Self::from_toml(&text).with_context(|| format!("scene file {}", path.display()))
+    }
+
+    fn from_toml(text: &str) -> Result<Self> {
+        let doc: toml::Table = text.parse().context("not valid TOML")?;
+        let Some(contact) = doc.get("contact") else {
+            bail!("no [contact] table (expected keys k_n, eta_n or e, k_t, eta_t, mu)");
+        };
+        let Some(t) = contact.as_table() else {
+            bail!("`contact` must be a table ([contact])");
+        };
+        let num = |key: &str| -> Result<Option<f64>> {
+            match t.get(key) {
+                None => Ok(None),
+                Some(toml::Value::Float(x)) => Ok(Some(*x)),
+                Some(toml::Value::Integer(n)) => Ok(Some(*n as f64)),
+                Some(other) => bail!(
+                    "[contact] key `{key}` must be a number, found {} `{other}`",
+                    other.type_str()
+                ),
+            }
+        };
+        let repulsive = match t.get("normal_force") {
+            None => false,
+            Some(toml::Value::String(s)) if s == "linear" => false,
+            Some(toml::Value::String(s)) if s == "repulsive" => true,
+            Some(other) => bail!(
+                "[contact] key `normal_force` must be \"linear\" or \"repulsive\", found `{other}`"
+            ),
+        };
+        let input = Self {
+            k_n: num("k_n")?,
+            eta_n: num("eta_n")?,
+            e: num("e")?,
+            k_t: num("k_t")?,
+            eta_t: num("eta_t")?,
+            mu: num("mu")?,
+            repulsive,
+        };
+        if input.e.is_some() && input.eta_n.is_some() {
+            bail!("[contact] gives both `e` and `eta_n`: give one (eta_n is derived from e)");
+        }
+        Ok(input)
+    }
+
+    /// The kernel's contact parameters: thesis defaults, eta_n from e if asked.
+    fn params(&self) -> Result<ContactParams<f64>> {
+        let mut p = ContactParams::<f64>::thesis();
+        p.normal_force = if self.repulsive {
+            NormalForce::Repulsive
+        } else {
+            NormalForce::Linear
+        };
+        if let Some(k) = self.k_n {
+            p.k_n = k;
+        }
+        if !(p.k_n.is_finite() && p.k_n > 0.0) {
+            bail!("k_n must be a positive number, got {}", p.k_n);
+        }
+        p.eta_n = match (self.eta_n, self.e) {
+            (Some(eta), _) => eta,
+            (None, Some(e)) => eta_n_for(e, p.k_n, 0.5, EndOfContact::of(p.normal_force))
+                .map_err(|err| anyhow::anyhow!("e = {e}: {err}"))?,
+            (None, None) => p.eta_n,
+        };
+        p.k_t = self.k_t.unwrap_or(p.k_n / 4.0);
+        p.eta_t = self.eta_t.unwrap_or(p.eta_n / 2.0);
+        if let Some(mu) = self.mu {
+            p.mu = mu;
+        }
+        p.validate()
+            .map_err(|err| anyhow::anyhow!("contact parameters: {err}"))?;
+        Ok(p)
+    }
+}
+
+/// Runs `granshear collide`.
+pub fn run(a: &CollideArgs) -> Result<()> {
+    let input = match &a.scene {
+        Some(path) => ContactInput::from_scene(path)?,
+        None => ContactInput::from_args(a),
+    };
+    let contact = input.params()?;
+    if !(a.steps_per_contact >= 10.0 && a.steps_per_contact.is_finite()) {
+        bail!(
+            "--steps-per-contact must be at least 10 (dt <= t_c/10), got {}",
+            a.steps_per_contact
+        );
+    }
+    if !(a.inertia > 0.0 && a.inertia.is_finite()) {
+        bail!("--inertia must be a positive number, got {}", a.inertia);
+    }
+    let mut setup = CollisionSetup::<f64>::thesis(a.integrator.kernel(), 50.0);
+    setup.contact = contact;
+    setup.inertia = a.inertia;
+    let setup = setup.with_steps_per_contact(a.steps_per_contact);
+    let normal = setup
+        .normal_theory()
+        .map_err(|e| anyhow::anyhow!("normal restitution: {e}"))?;
+    let tangential = setup
+        .tangential_theory()
+        .map_err(|e| anyhow::anyhow!("tangential restitution: {e}"))?;
+
+    let out = OutputDir::create(&a.out, a.force)?;
+    if a.convergence {
+        out.claim(&["convergence.csv"])?;
+        return convergence(&setup, &out);
+    }
+    if !(a.cot_min > 0.0 && a.cot_max > a.cot_min && a.cot_max.is_finite()) {
+        bail!(
+            "need 0 < --cot-min < --cot-max, got {} and {}",
+            a.cot_min,
+            a.cot_max
+        );
+    }
+    if a.points < 2 {
+        bail!("--points must be at least 2");
+    }
+    if !(a.speed > 0.0 && a.speed.is_finite()) {
+        bail!("--speed must be a positive number, got {}", a.speed);
+    }
+    out.claim(&["collide.csv", "beta.svg"])?;
+    print_summary(&setup, &normal, &tangential);
+
+    let mut rows = Rows::default();
+    let mut store = Storage::new();
+    let ratio = (a.cot_max / a.cot_min).ln();
+    for k in 0..a.points {
+        let cot = a.cot_min * (ratio * k as f64 / (a.points - 1) as f64).exp();
+        let o = store
+            .collide(&setup, &Impact::new(a.speed, cot))
+            .with_context(|| format!("collision at cot(gamma) = {cot}"))?;
+        rows.push(cot, &o, tangential.walton(cot), normal.e);
+    }
+    let csv = out.file("collide.csv")?;
+    write_columns(
+        &csv,
+        &[
+            "cot_gamma",
+            "beta_sim",
+            "beta_theory",
+            "e_sim",
+            "e_theory",
+            "slid",
+        ],
+        &[
+            &rows.cot,
+            &rows.beta,
+            &rows.beta_theory,
+            &rows.e,
+            &rows.e_theory,
+            &rows.slid,
+        ],
+    )?;
+    // The theory line: Walton's two branches, with the kink drawn exactly.
+    let mut lx: Vec<f64> = (0..400)
+        .map(|k| a.cot_min + (a.cot_max - a.cot_min) * k as f64 / 399.0)
+        .collect();
+    if tangential.cot_gamma_0 > a.cot_min && tangential.cot_gamma_0 < a.cot_max {
+        lx.push(tangential.cot_gamma_0);
+        lx.sort_by(f64::total_cmp);
+    }
+    let ly: Vec<f64> = lx.iter().map(|&c| tangential.walton(c)).collect();
+    let svg = out.file("beta.svg")?;
+    plot_svg(
+        &svg,
+        &Plot {
+            title: &format!(
+                "beta vs cot(gamma): k_n={}, eta_n={:.4}, mu={}, A={}, |G|={}",
+                setup.contact.k_n,
+                setup.contact.eta_n,
+                setup.contact.mu,
+                tangential.a_factor,
+                a.speed
+            ),
+            x_label: "cot(gamma)",
+            y_label: "beta",
+            log_y: false,
+        },
+        &[
+            Series {
+                label: "Walton (3.9) with beta_0",
+                x: &lx,
+                y: &ly,
+                style: Style::Line,
+            },
+            Series {
+                label: "two-body DEM",
+                x: &rows.cot,
+                y: &rows.beta,
+                style: Style::Points,
+            },
+        ],
+    )?;
+    let worst_e = rows
+        .e
+        .iter()
+        .zip(&rows.cot)
+        .filter(|(_, &c)| c >= 0.5)
+        .map(|(e, _)| (e - normal.e).abs())
+        .fold(0.0, f64::max);
+    println!();
+    println!(
+        "{} collisions at |G| = {} with dt = t_c/{}: max |e_sim - e| = {:.2e} for cot >= 0.5",
+        a.points, a.speed, a.steps_per_contact, worst_e
+    );
+    println!("wrote {} and {}", csv.display(), svg.display());
+    Ok(())
+}
+
+/// The swept columns.
+#[derive(Default)]
+struct Rows {
+    cot: Vec<f64>,
+    beta: Vec<f64>,
+    beta_theory: Vec<f64>,
+    e: Vec<f64>,
+    e_theory: Vec<f64>,
+    slid: Vec<f64>,
+}
+
+impl Rows {
+    fn push(&mut self, cot: f64, o: &Outcome<f64>, beta_theory: f64, e_theory: f64) {
+        self.cot.push(cot);
+        self.beta.push(o.beta);
+        self.beta_theory.push(beta_theory);
+        self.e.push(o.e);
+        self.e_theory.push(e_theory);
+        self.slid.push(o.sliding_fraction());
+    }
+}
+
+/// Owned storage for the kernel's experiment (the kernel does not allocate).
+struct Storage {
+    reals: Vec<f64>,
+    indices: Vec<u32>,
+}
+
+impl Storage {
+    fn new() -> Self {
+        let size = CollisionSetup::<f64>::capacity().storage::<Frictional>();
+        Self {
+            reals: vec![0.0; size.reals],
+            indices: vec![0; size.indices],
+        }
+    }
+
+    fn collide(&mut self, s: &CollisionSetup<f64>, i: &Impact<f64>) -> Result<Outcome<f64>> {
+        collide::<f64, Frictional>(s, i, &mut self.reals, &mut self.indices)
+            .map_err(|e| anyhow::anyhow!("{e}"))
+    }
+}
+
+/// The analytic values beside the thesis's printed ones.
+fn print_summary(
+    setup: &CollisionSetup<f64>,
+    n: &NormalRestitution<f64>,
+    t: &TangentialRestitution<f64>,
+) {
+    let c = &setup.contact;
+    let law = match c.normal_force {
+        NormalForce::Linear => "linear (contact ends when the overlap closes)",
+        NormalForce::Repulsive => "repulsive (contact ends when the force vanishes)",
+    };
+    println!(
+        "contact law: k_n = {}, eta_n = {:.6}, k_t = {}, eta_t = {:.6}, mu = {}, {law}",
+        c.k_n, c.eta_n, c.k_t, c.eta_t, c.mu
+    );
+    println!(
+        "discs: m = {}, I = {} m sigma^2, A = 1 + m sigma^2/(4I) = {}; damping {:?}",
+        setup.mass,
+        setup.inertia,
+        t.a_factor,
+        n.damping()
+    );
+    println!();
+    println!(
+        "{:<14} {:>12} {:>12}  why they differ",
+        "quantity", "granshear", "thesis"
+    );
+    let thesis_params = (c.k_n, c.eta_n, c.k_t, c.eta_t, c.mu) == (3000.0, 3.0, 750.0, 1.5, 0.2)
+        && t.a_factor == 3.0
+        && c.normal_force == NormalForce::Linear;
+    let note = |s: &str| {
+        if thesis_params {
+            s.to_string()
+        } else {
+            format!("(parameters differ from the thesis's) {s}")
+        }
+    };
+    println!(
+        "{:<14} {:>12.6} {:>12}  {}",
+        "e",
+        n.e,
+        "0.85",
+        note("(3.26) with k_n=3000, eta_n=3 gives 0.8854; 0.85 is stated in sec. 4.2 and needs eta_n=4.0017 (--e 0.85)")
+    );
+    println!(
+        "{:<14} {:>12.6} {:>12}  how long the force acts (pi/b (3.25) for the linear law); the overlap lasts {:.6}; the thesis prints no number",
+        "t_c", n.t_c, "-", n.t_overlap
+    );
+    println!(
+        "{:<14} {:>12.6} {:>12}  {}",
+        "beta_0",
+        t.beta_0,
+        "0.769235",
+        note("the sticking oscillator (M/A) u'' + eta_t u' + k_t u = 0 over t_c; the printed (3.27) evaluated literally gives 0.7665, no consistent reading gives 0.769235")
+    );
+    println!(
+        "{:<14} {:>12.6} {:>12}  {}",
+        "Walton slope",
+        t.slope,
+        "1.12442",
+        note("mu (1+e) A with A = 3 for discs; (3.31) writes A = 7/2 (spheres, 1.3199 with e = 0.8854); 1.12442 implies e = 0.874 (A=3) or 0.606 (A=7/2)")
+    );
+    println!(
+        "{:<14} {:>12.6} {:>12}  (1 + beta_0)/slope; gamma_0 = {:.4} rad = {:.2} deg; the thesis prints none",
+        "cot gamma_0",
+        t.cot_gamma_0,
+        "-",
+        t.gamma_0,
+        t.gamma_0.to_degrees()
+    );
+    println!(
+        "{:<14} {:>12.6} {:>12}  the DEM's sliding slope: friction mu |F_n| also acts under the linear law's attractive tail",
+        "Coulomb slope", t.slope_coulomb, "-"
+    );
+}
+
+/// `--convergence`: error in e (head-on) and beta_0 (cot gamma = 1e4) against dt for both
+/// integrators, and the wall-clock cost per collision.
+fn convergence(base: &CollisionSetup<f64>, out: &OutputDir) -> Result<()> {
+    let normal = base.normal_theory().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let tangential = base
+        .tangential_theory()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut store = Storage::new();
+    let steps = [10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0];
+    let phases = [0.0, 0.25, 0.5, 0.75];
+    let (mut integ, mut spt, mut dt, mut de, mut db, mut cost) =
+        (vec![], vec![], vec![], vec![], vec![], vec![]);
+    println!(
+        "e = {:.7}, beta_0 = {:.7}; worst error over {} contact phases, speed 0.01",
+        normal.e,
+        tangential.beta_0,
+        phases.len()
+    );
+    println!(
+        "{:<4} {:>8} {:>10} {:>10} {:>10} {:>14}",
+        "int", "t_c/dt", "dt", "|de|", "|dbeta_0|", "us/collision"
+    );
+    for (code, integrator) in [
+        (0.0, Integrator::AdamsBashforth2),
+        (1.0, Integrator::VelocityVerlet),
+    ] {
+        for &n in &steps {
+            let mut s = *base;
+            s.integrator = integrator;
+            let s = s.with_steps_per_contact(n);
+            let (mut worst_e, mut worst_b) = (0.0f64, 0.0f64);
+            let start = Instant::now();
+            let mut runs = 0u32;
+            for &phase in &phases {
+                let head_on = Impact {
+                    phase,
+                    ..Impact::new(0.01, 1e6)
+                };
+                let sticking = Impact {
+                    phase,
+                    ..Impact::new(0.01, 1e4)
+                };
+                let oe = store.collide(&s, &head_on)?;
+                let ob = store.collide(&s, &sticking)?;
+                runs += 2;
+                worst_e = worst_e.max((oe.e - normal.e).abs());
+                worst_b = worst_b.max((ob.beta - tangential.beta_0).abs());
+            }
+            let us = start.elapsed().as_secs_f64() * 1e6 / runs as f64;
+            let name = if code == 0.0 { "ab2" } else { "vv" };
+            println!(
+                "{name:<4} {n:>8} {:>10.3e} {worst_e:>10.2e} {worst_b:>10.2e} {us:>14.1}",
+                s.dt
+            );
+            integ.push(code);
+            spt.push(n);
+            dt.push(s.dt);
+            de.push(worst_e);
+            db.push(worst_b);
+            cost.push(us);
+        }
+    }
+    let path = out.file("convergence.csv")?;
+    write_columns(
+        &path,
+        &[
+            "integrator",
+            "steps_per_contact",
+            "dt",
+            "e_error",
+            "beta0_error",
+            "us_per_collision",
+        ],
+        &[&integ, &spt, &dt, &de, &db, &cost],
+    )?;
+    println!(
+        "integrator column: 0 = ab2, 1 = vv; wrote {}",
+        path.display()
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scene_contact_table_is_read_with_defaults() {
+        let c = ContactInput::from_toml("[contact]\nk_n = 3000\neta_n = 3.0\nmu = 0.2\n")
+            .unwrap()
+            .params()
+            .unwrap();
+        assert_eq!(
+            (c.k_n, c.eta_n, c.k_t, c.eta_t, c.mu),
+            (3000.0, 3.0, 750.0, 1.5, 0.2)
+        );
+    }
+
+    #[test]
+    fn a_target_e_sets_eta_n() {
+        let c = ContactInput::from_toml("[contact]\ne = 0.85\n")
+            .unwrap()
+            .params()
+            .unwrap();
+        assert!((c.eta_n - 4.001745).abs() < 1e-5);
+        assert!((c.eta_t - c.eta_n / 2.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn errors_name_the_key() {
+        let err = |s: &str| format!("{:#}", ContactInput::from_toml(s).unwrap_err());
+        assert!(err("[contact]\nk_n = \"big\"\n").contains("`k_n`"));
+        assert!(err("[contact]\ne = 0.8\neta_n = 3\n").contains("`e` and `eta_n`"));
+        assert!(err("[scene]\nn = 1\n").contains("[contact]"));
+        assert!(err("[contact]\nnormal_force = \"sticky\"\n").contains("normal_force"));
+        let bad = ContactInput::from_toml("[contact]\nmu = -1\n")
+            .unwrap()
+            .params();
+        assert!(format!("{:#}", bad.unwrap_err()).contains("mu"));
+    }
+}
