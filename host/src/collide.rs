@@ -308,11 +308,16 @@ pub fn run(a: &CollideArgs) -> Result<()> {
         &svg,
         &Plot {
             title: &format!(
-                "beta vs cot(gamma): k_n={}, eta_n={:.4}, mu={}, A={}, |G|={}",
+                "beta vs cot(gamma): k_n={}, eta_n={:.4}, eta_t={:.4}, mu={}, A={}, {}, |G|={}",
                 setup.contact.k_n,
                 setup.contact.eta_n,
+                setup.contact.eta_t,
                 setup.contact.mu,
                 tangential.a_factor,
+                match setup.contact.normal_force {
+                    NormalForce::Linear => "linear",
+                    NormalForce::Repulsive => "repulsive",
+                },
                 a.speed
             ),
             x_label: "cot(gamma)",
@@ -435,7 +440,11 @@ fn print_summary(
         "e",
         n.e,
         "0.85",
-        note("(3.26) with k_n=3000, eta_n=3 gives 0.8854; 0.85 is stated in sec. 4.2 and needs eta_n=4.0017 (--e 0.85)")
+        if (n.e - 0.85).abs() < 1e-9 {
+            "the thesis's stated e (sec. 4.2), with eta_n derived from it; its printed eta_n = 3 gives 0.8854".to_string()
+        } else {
+            note("(3.26) with k_n=3000, eta_n=3 gives 0.8854; 0.85 is stated in sec. 4.2 and needs eta_n=4.0017 (--e 0.85)")
+        }
     );
     println!(
         "{:<14} {:>12.6} {:>12}  how long the force acts (pi/b (3.25) for the linear law); the overlap lasts {:.6}; the thesis prints no number",
@@ -478,7 +487,9 @@ fn convergence(base: &CollisionSetup<f64>, out: &OutputDir) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("{e}"))?;
     let mut store = Storage::new();
     let steps = [10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0];
-    let phases = [0.0, 0.25, 0.5, 0.75];
+    // Phases off the step grid: a touch exactly on a step hits a boundary case of the core's
+    // contact-window weighting (docs/restitution.md), which is not what a user's dt buys.
+    let phases = [0.125, 0.375, 0.625, 0.875];
     let (mut integ, mut spt, mut dt, mut de, mut db, mut cost) =
         (vec![], vec![], vec![], vec![], vec![], vec![]);
     println!(

@@ -23,7 +23,9 @@
 //! first touch (n_0, t_0), the post-collision G' in the frame at separation (n_1, t_1), with n_1
 //! the line of centres when the overlap closes (found by back-extrapolating the free flight after
 //! the last step to |d| = sigma). This is the co-rotating frame in which the contact law, and the
-//! oscillators of [`normal`](super::normal) and [`tangential`](super::tangential), are written:
+//! oscillators of [`normal`](super::normal) and [`tangential`](super::tangential), are written,
+//! and the one in which a frictionless collision has beta = -1 exactly at any speed (a central
+//! force conserves the pair's angular momentum d x g, and |d| = sigma at both ends):
 //!
 //! ```text
 //! e = -G'_n(n_1) / G_n(n_0),     beta = -G'_t(t_1) / G_t(t_0)
@@ -177,7 +179,10 @@ pub struct Impact<R> {
     pub cot_gamma: R,
     /// Spins of discs 0 and 1 before the collision.
     pub spins: [R; 2],
-    /// When in a step the touch happens, as a fraction in [0, 1).
+    /// When in a step the touch happens, as a fraction in [0, 1). Avoid 0: a touch exactly on
+    /// a step leaves the overlap at zero there, which the contact law counts as no contact,
+    /// and its end-of-contact weighting then misses half a step of dashpot (an O(dt) error in
+    /// e, 1e-3 at t_c/100; a DEM-core boundary case, see docs/restitution.md).
     pub phase: R,
 }
 
