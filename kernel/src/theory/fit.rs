@@ -49,6 +49,8 @@ pub struct FitOptions<R> {
     pub weights: Option<[R; 3]>,
     /// Range of eps = (tau/p)^2 searched (default 1e-8 .. 0.1).
     pub eps_range: (R, R),
+    /// Points of the coarse log-eps scan before the golden-section refinement (default 24).
+    pub eps_scan: u32,
     /// Fit e as well, within this range; `None` keeps the given e.
     pub e_range: Option<(R, R)>,
     /// Relative tolerance on log eps and on e (default 1e-6).
@@ -63,6 +65,7 @@ impl<R: Real> FitOptions<R> {
             height,
             weights: None,
             eps_range: (R::from_f64(1e-8), R::from_f64(0.1)),
+            eps_scan: 24,
             e_range: None,
             tol: R::from_f64(1e-6),
         }
@@ -133,7 +136,6 @@ pub struct FitScratch<'a, R> {
 struct Eval<R> {
     s: R,
     q: R,
-    sol: SteadySolution<R>,
 }
 
 /// Fits (p, tau) (and e when `opts.e_range` is set) to `m`, starting from restitution `e`.
@@ -155,7 +157,8 @@ pub fn fit<R: Real>(
         return Err(FitError::ScratchTooSmall);
     }
     let (elo, ehi) = opts.eps_range;
-    if !(elo > R::ZERO && ehi > elo && opts.tol > R::ZERO && ehi.is_finite()) {
+    if !(elo > R::ZERO && ehi > elo && opts.tol > R::ZERO && ehi.is_finite() && opts.eps_scan >= 2)
+    {
         return Err(FitError::BadOptions);
     }
     let sum_sq = |v: &[R]| v.iter().fold(R::ZERO, |a, x| a + *x * *x);
@@ -208,7 +211,11 @@ pub fn fit<R: Real>(
     let p = best.q * best.q;
     let tau = tau_sign * eps.sqrt() * p;
     let prob = Couette::new(c, p, tau, opts.height).map_err(FitError::NoSolution)?;
-    let sol = best.sol;
+    // The inner solves ran at p = 1 (same density profile); solve once more at the fitted
+    // stresses so that the returned solution's u_x at the wall is the fitted one.
+    let sol = prob
+        .solve(opts.nu_bar, Method::Quadrature, R::from_f64(1e-12))
+        .map_err(FitError::NoSolution)?;
     prob.fill(
         &sol,
         m.y,
@@ -235,7 +242,7 @@ pub fn fit<R: Real>(
             rms(&scratch.theta[..n], m.theta),
             rms(&scratch.ux[..n], m.ux),
         ],
-        solves: solves + 1,
+        solves: solves + 2,
         solution: sol,
     })
 }
@@ -271,19 +278,31 @@ impl<R: Real> Ctx<'_, '_, R> {
         )?;
         let [wn, wt, wu] = self.w;
         let (mut sn, mut a, mut b, mut cc, mut d) = (R::ZERO, R::ZERO, R::ZERO, R::ZERO, R::ZERO);
-        for k in 0..n {
-            sn += (scratch.nu[k] - self.m.nu[k]).sq();
-            a += scratch.theta[k].sq();
-            b += scratch.theta[k] * self.m.theta[k];
-            cc += scratch.ux[k].sq();
-            d += scratch.ux[k] * self.m.ux[k];
+        let model = || {
+            scratch.nu[..n]
+                .iter()
+                .zip(scratch.theta[..n].iter())
+                .zip(scratch.ux[..n].iter())
+        };
+        let data = || {
+            self.m
+                .nu
+                .iter()
+                .zip(self.m.theta.iter())
+                .zip(self.m.ux.iter())
+        };
+        for (((mn, mt), mu), ((dn, dt), du)) in model().zip(data()) {
+            sn += (*mn - *dn).sq();
+            a += mt.sq();
+            b += *mt * *dt;
+            cc += mu.sq();
+            d += *mu * *du;
         }
         let (a, b, cc, d) = (wt * a, wt * b, wu * cc, wu * d);
         let s_of = |q: R| {
             let mut s = wn * sn;
-            for k in 0..n {
-                s += wt * (q * q * scratch.theta[k] - self.m.theta[k]).sq()
-                    + wu * (q * scratch.ux[k] - self.m.ux[k]).sq();
+            for (((_, mt), mu), ((_, dt), du)) in model().zip(data()) {
+                s += wt * (q * q * *mt - *dt).sq() + wu * (q * *mu - *du).sq();
             }
             s
         };
@@ -320,7 +339,6 @@ impl<R: Real> Ctx<'_, '_, R> {
         Ok(Eval {
             s: best_s,
             q: best_q,
-            sol,
         })
     }
 
@@ -334,7 +352,7 @@ impl<R: Real> Ctx<'_, '_, R> {
     ) -> Result<(R, Eval<R>), FitError<R>> {
         let (elo, ehi) = self.opts.eps_range;
         let (llo, lhi) = (elo.ln(), ehi.ln());
-        let coarse = 24u32;
+        let coarse = self.opts.eps_scan.max(2);
         let mut best: Option<(u32, Eval<R>)> = None;
         for k in 0..=coarse {
             let le = llo + (lhi - llo) * R::from_u32(k) / R::from_u32(coarse);

@@ -27,18 +27,21 @@
 //!
 //! By symmetry nu'(0) = 0 (6.17); the centre nu0 = nu(0) is a maximum (a dense cold cluster) when
 //! G(nu0) < 0. The first integral (6.18) is (1/2) (F nu')^2 = I(nu) = int_nu^nu0 (-F G), and
-//! the quadrature (6.20) is y(nu) = int_nu^nu0 F / sqrt(2 I). Both are computed in the variable
-//! s with nu = nu0 - s^2, which removes the inverse-square-root singularity at the centre:
+//! the quadrature (6.20) is y(nu) = int_nu^nu0 F / sqrt(2 I). Near the centre both are computed
+//! in the variable s with nu = nu0 - s^2, which removes the inverse-square-root singularity:
 //!
 //! ```text
 //! dI/ds = 2 s (-F G),   dy/ds = 2 s F / sqrt(2 I),   d(int nu dy)/ds = nu dy/ds,   du/ds = u' dy/ds
 //! ```
 //!
-//! on Gauss-Legendre panels ([`crate::solve::quad`]) sized to 15% of the distance to the
-//! nearest complex singularity (nu = 0 or the pole of g at nu = 1; toward the wall nu shrinks by
-//! 15% per panel), the nested
-//! running integral I taken with the spectral integration matrix (one evaluation per node).
-//! The wall y = Delta/2 is located by Newton's method inside the last panel. The independent
+//! and beyond nu0/2 in nu itself (where nu0 - s^2 would lose a dilute nu's digits to
+//! cancellation). Gauss-Legendre panels ([`crate::solve::quad`]) are sized to 15% of the
+//! distance to the nearest complex singularity (nu = 0, or the pole of g at nu = 1); toward the
+//! wall nu shrinks by 15% per panel. The nested running integral I comes from the spectral
+//! integration matrix (one evaluation per node). The wall y = Delta/2 is located by Newton's
+//! method inside the last panel; output points by Newton on the panel's Legendre interpolant.
+//! Invariants of the march: I > 0 at every node (else [`SteadyError::TurningPoint`]), y and nu
+//! monotone along it. The independent
 //! check ([`Method::Shooting`]) integrates (6.16) as the first-order system
 //! (nu, w = F nu')' = (w/F, G) from the centre with the adaptive Dormand-Prince integrator.
 //! Either way nu0 is iterated (Brent) until the channel mean equals nu_bar (6.21).
@@ -52,7 +55,7 @@
 //! packing ([`SteadyError::BeyondPacking`]).
 
 use crate::solve::ode::{Dopri5, OdeError, OdeOptions};
-use crate::solve::quad::{GaussPanel, M};
+use crate::solve::quad::{GaussPanel, Legendre, M};
 use crate::solve::root::{brent, RootError};
 use crate::theory::coeffs::{CoeffError, Coefficients, CLOSE_PACKING};
 use crate::Real;
@@ -100,7 +103,8 @@ pub enum SteadyError<R> {
     /// e = 1: no dissipation, G(nu) > 0 everywhere, no steady state (thesis sec. 6.4).
     ElasticLimit,
     /// eps = (tau/p)^2 is at or above eps_c(nu0) for every admissible centre: heating beats
-    /// dissipation at the centre, G(nu0) >= 0, no central cluster (thesis sec. 6.4).
+    /// dissipation at the centre, G(nu0) >= 0, no central cluster (thesis sec. 6.4). From
+    /// [`Couette::profile`] (one given centre) the bound is eps_c at that centre.
     ShearTooStrong {
         /// The eps asked for.
         eps: R,
@@ -231,6 +235,8 @@ pub struct Couette<R> {
     p: R,
     tau: R,
     eps: R,
+    /// -2 tau / sqrt(p).
+    dudy_c: R,
     half: R,
     quad: GaussPanel<R>,
     ode_tol: R,
@@ -297,6 +303,7 @@ impl<R: Real> Couette<R> {
             p,
             tau,
             eps: (tau / p).sq(),
+            dudy_c: -R::TWO * tau / p.sqrt(),
             half: height * R::HALF,
             quad: GaussPanel::new(),
             ode_tol: R::from_f64(1e-12),
@@ -337,14 +344,14 @@ impl<R: Real> Couette<R> {
     /// F, G, du/dy and theta at `nu` (see the module doc for the formulas).
     #[inline]
     pub fn local(&self, nu: R) -> Local<R> {
-        let t = self.c.at(nu);
-        let pn = t.p.v;
+        let t = self.c.values(nu);
+        let pn = t.p;
         let sp = pn.sqrt();
         let p32 = pn * sp;
         Local {
-            f: (t.kappa.v * t.p.d / pn - t.lambda.v) / p32,
-            g: R::TWO * self.eps * sp / t.mu.v - (R::ONE - self.c.e()) * t.eta.v / p32,
-            dudy: -R::TWO * self.tau * sp / (t.mu.v * self.p.sqrt()),
+            f: (t.kappa * t.dp / pn - t.lambda) / p32,
+            g: R::TWO * self.eps * sp / t.mu - (R::ONE - self.c.e()) * t.eta / p32,
+            dudy: self.dudy_c * sp / t.mu,
             theta: self.p / pn,
         }
     }
@@ -582,7 +589,11 @@ impl<R: Real> Couette<R> {
         let mut pos = first_pos;
         let mut neg = first_pos;
         let mut next = || -> Option<usize> {
-            let take_pos = pos < n && (neg == 0 || y[pos] <= -y[neg - 1]);
+            let take_pos = match (y.get(pos), neg.checked_sub(1).and_then(|i| y.get(i))) {
+                (Some(a), Some(b)) => *a <= -*b,
+                (Some(_), None) => true,
+                _ => false,
+            };
             if take_pos {
                 pos += 1;
                 Some(pos - 1)
@@ -594,16 +605,20 @@ impl<R: Real> Couette<R> {
             }
         };
         while let Some(k) = next() {
-            let ay = y[k].abs();
+            let Some(&yk) = y.get(k) else { break };
+            let ay = yk.abs();
             st.advance_to(&mut rhs, ay).map_err(SteadyError::Ode)?;
             let s = st.y();
             if s[1] > R::ZERO {
                 return Err(SteadyError::TurningPoint { nu: s[0], y: ay });
             }
-            let sign = if y[k] < R::ZERO { -R::ONE } else { R::ONE };
-            nu[k] = s[0];
-            theta[k] = self.p / self.c.p(s[0]).v;
-            ux[k] = sign * s[2];
+            let sign = if yk < R::ZERO { -R::ONE } else { R::ONE };
+            if let (Some(nk), Some(tk), Some(uk)) = (nu.get_mut(k), theta.get_mut(k), ux.get_mut(k))
+            {
+                *nk = s[0];
+                *tk = self.p / self.c.p(s[0]).v;
+                *uk = sign * s[2];
+            }
         }
         let r = st
             .advance_to(&mut rhs, self.half)
@@ -625,6 +640,25 @@ impl<R: Real> Couette<R> {
     }
 
     /// Iterates nu(0) until the channel mean equals `nu_bar` to `tol` (6.21).
+    ///
+    /// The thesis's fit with rotation (sec. 6.2): e_eff = 0.798, p = 0.10, tau = -0.0017,
+    /// nu_bar = 0.12, Delta = 180:
+    ///
+    /// ```
+    /// use granshear_kernel::theory::coeffs::Coefficients;
+    /// use granshear_kernel::theory::steady::{Couette, Method};
+    /// let c = Coefficients::with_rotation(0.85f64, 0.2).unwrap();
+    /// let prob = Couette::new(c, 0.10, -0.0017, 180.0).unwrap();
+    /// let sol = prob.solve(0.12, Method::Quadrature, 1e-12).unwrap();
+    /// assert!((sol.profile.nu0 - 0.871939).abs() < 1e-6);
+    /// assert!((sol.profile.nu_wall - 0.010909).abs() < 1e-6);
+    /// assert!(sol.mean_residual.abs() < 1e-12);
+    /// let y = [-90.0, 0.0, 45.0, 90.0];
+    /// let (mut nu, mut theta, mut ux) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    /// prob.fill(&sol, &y, &mut nu, &mut theta, &mut ux).unwrap();
+    /// assert!((ux[3] - 0.486800).abs() < 1e-6 && ux[0] == -ux[3]);
+    /// assert!((theta[1] - 3.8147e-3).abs() < 1e-7); // p / p(nu0): cold at the centre
+    /// ```
     pub fn solve(
         &self,
         nu_bar: R,
@@ -754,18 +788,22 @@ impl<R: Real> Couette<R> {
             Method::Quadrature => {
                 let q = &self.quad;
                 let mut visit = |pn: &Panel<R>| {
-                    for k in 0..n {
-                        let ay = y[k].abs().min(pn.y_b);
-                        let is_last = pn.y_b >= self.half * (R::ONE - R::from_f64(1e-13));
+                    let dy = q.legendre(&pn.dyds);
+                    let du = q.legendre(&pn.duds);
+                    let hw = (pn.b - pn.a) * R::HALF;
+                    let is_last = pn.y_b >= self.half * (R::ONE - R::from_f64(1e-13));
+                    let outs = nu.iter_mut().zip(theta.iter_mut()).zip(ux.iter_mut());
+                    for (yk, ((nk, tk), uk)) in y.iter().zip(outs) {
+                        let ay = yk.abs().min(pn.y_b);
                         if !(ay >= pn.y_a && (ay < pn.y_b || (is_last && ay <= pn.y_b))) {
                             continue;
                         }
-                        let s = self.invert_panel(q, pn, ay);
-                        let u = pn.u_a + q.running_at(pn.a, pn.b, &pn.duds, s);
-                        let v = pn.var.map(nu0, s).0;
-                        nu[k] = v;
-                        theta[k] = self.p / self.c.p(v).v;
-                        ux[k] = if y[k] < R::ZERO { -u } else { u };
+                        let z = self.invert_panel(pn, &dy, ay);
+                        let u = pn.u_a + du.value_and_integral(z).1 * hw;
+                        let v = pn.var.map(nu0, pn.a + (z + R::ONE) * hw).0;
+                        *nk = v;
+                        *tk = self.p / self.c.p(v).v;
+                        *uk = if *yk < R::ZERO { -u } else { u };
                     }
                 };
                 self.march(nu0, &mut visit).map(|_| ())
@@ -774,86 +812,192 @@ impl<R: Real> Couette<R> {
     }
 
     /// Solves y_a + int_a^x interp(dy/dx) = target for x in the panel (Newton + bisection on
-    /// t in [0, 1], x = a + t (b - a)).
-    fn invert_panel(&self, q: &GaussPanel<R>, pn: &Panel<R>, target: R) -> R {
+    /// the unit variable z in [-1, 1], x = a + (z + 1)(b - a)/2); returns z.
+    fn invert_panel(&self, pn: &Panel<R>, dy: &Legendre<R>, target: R) -> R {
         if target <= pn.y_a {
-            return pn.a;
+            return -R::ONE;
         }
-        let w = pn.b - pn.a;
-        let (mut lo, mut hi) = (R::ZERO, R::ONE);
-        let mut t = (target - pn.y_a) / (pn.y_b - pn.y_a);
+        let hw = (pn.b - pn.a) * R::HALF;
+        let (mut lo, mut hi) = (-R::ONE, R::ONE);
+        let mut z = R::TWO * (target - pn.y_a) / (pn.y_b - pn.y_a) - R::ONE;
+        let r_tol = R::from_f64(4.0) * R::EPSILON * target.abs().max(pn.y_b.abs());
         for _ in 0..50 {
-            let x = pn.a + t * w;
-            let r = pn.y_a + q.running_at(pn.a, pn.b, &pn.dyds, x) - target;
-            if r > R::ZERO {
-                hi = t;
-            } else {
-                lo = t;
+            let (v, i) = dy.value_and_integral(z);
+            let r = pn.y_a + i * hw - target;
+            if r.abs() <= r_tol {
+                return z;
             }
-            let d = q.interpolate(&pn.dyds, R::TWO * t - R::ONE) * w;
-            let newton = t - r / d;
+            if r > R::ZERO {
+                hi = z;
+            } else {
+                lo = z;
+            }
+            let d = v * hw;
+            let newton = z - r / d;
             let next = if newton > lo && newton < hi && d > R::ZERO {
                 newton
             } else {
                 (lo + hi) * R::HALF
             };
-            if (next - t).abs() <= R::from_f64(4.0) * R::EPSILON {
-                return pn.a + next * w;
+            if (next - z).abs() <= R::from_f64(4.0) * R::EPSILON {
+                return next;
             }
-            t = next;
+            z = next;
         }
-        pn.a + t * w
+        z
     }
 }
 
-/// The largest eps for which a steady single-cluster solution with mean `nu_bar` exists in a
-/// channel of height `height`, found by bisection on eps in (0, eps_hi) to relative `rtol`.
-/// Returns (eps_max, solves used). Only eps matters for the density profile (module doc), so
-/// p = 1 is used internally.
-pub fn max_eps<R: Real>(
+/// The range of eps = (tau/p)^2 with a steady single-cluster solution of mean `nu_bar` in a
+/// channel of height `height`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExistenceBand<R> {
+    /// Smallest eps with a solution (the scan's lower end if solutions exist all the way down).
+    pub eps_min: R,
+    /// Largest eps with a solution.
+    pub eps_max: R,
+    /// `true` if the scan saw a gap (non-existence between two existing eps): the band is then
+    /// only the outer envelope.
+    pub gap: bool,
+    /// Steady solves used.
+    pub solves: u32,
+}
+
+/// Does a solution exist at eps? Existence failures are `Ok(false)`, other errors propagate.
+fn exists<R: Real>(
     c: Coefficients<R>,
     nu_bar: R,
     height: R,
-    eps_hi: R,
+    eps: R,
+) -> Result<bool, SteadyError<R>> {
+    let prob = Couette::new(c, R::ONE, -eps.sqrt(), height)?;
+    match prob.solve(nu_bar, Method::Quadrature, R::from_f64(1e-10)) {
+        Ok(_) => Ok(true),
+        Err(SteadyError::ShearTooStrong { .. })
+        | Err(SteadyError::TurningPoint { .. })
+        | Err(SteadyError::BeyondPacking { .. })
+        | Err(SteadyError::NoConvergence { .. })
+        | Err(SteadyError::PanelLimit) => Ok(false),
+        Err(e) => Err(e),
+    }
+}
+
+/// Maps where a steady solution exists in eps for one (e, nu_bar, height): a scan over the
+/// caller's ascending `scan` points, then bisection (geometric) of both edges to relative `rtol`.
+/// Returns `Ok(None)` when no scanned eps has a solution. A band narrower than the scan spacing
+/// can be missed: give a dense scan where the edges are expected (near min eps_c). Only eps
+/// matters for the density profile (module doc), so p = 1 is used internally.
+pub fn existence_band<R: Real>(
+    c: Coefficients<R>,
+    nu_bar: R,
+    height: R,
+    scan: &[R],
     rtol: R,
-) -> Result<(R, u32), SteadyError<R>> {
-    let exists = |eps: R| -> Result<bool, SteadyError<R>> {
-        let prob = Couette::new(c, R::ONE, -eps.sqrt(), height)?;
-        match prob.solve(nu_bar, Method::Quadrature, R::from_f64(1e-10)) {
-            Ok(_) => Ok(true),
-            Err(SteadyError::ShearTooStrong { .. })
-            | Err(SteadyError::TurningPoint { .. })
-            | Err(SteadyError::BeyondPacking { .. })
-            | Err(SteadyError::NoConvergence { .. })
-            | Err(SteadyError::PanelLimit) => Ok(false),
-            Err(e) => Err(e),
-        }
-    };
+) -> Result<Option<ExistenceBand<R>>, SteadyError<R>> {
     if c.e() >= R::ONE {
         return Err(SteadyError::ElasticLimit);
     }
-    let mut lo = R::ZERO;
-    let mut hi = eps_hi;
+    let ascending = scan.windows(2).all(|w| w[0] < w[1]);
+    if !(ascending && scan.iter().all(|e| *e > R::ZERO) && rtol > R::ZERO) {
+        return Err(SteadyError::InvalidShearStress);
+    }
     let mut solves = 0u32;
-    // Start from a small eps that must exist (G < 0 everywhere for eps << eps_c).
-    let mut probe = eps_hi * R::from_f64(1e-3);
-    solves += 1;
-    if !exists(probe)? {
-        return Ok((R::ZERO, solves));
-    }
-    lo = lo.max(probe);
-    solves += 1;
-    if exists(hi)? {
-        return Ok((hi, solves));
-    }
-    while hi - lo > rtol * hi {
-        probe = (lo + hi) * R::HALF;
+    let mut first = None;
+    let mut last = None;
+    let mut gap = false;
+    for (k, eps) in scan.iter().enumerate() {
         solves += 1;
-        if exists(probe)? {
-            lo = probe;
-        } else {
-            hi = probe;
+        if exists(c, nu_bar, height, *eps)? {
+            if let Some(l) = last {
+                if l + 1 != k {
+                    gap = true;
+                }
+            }
+            first = first.or(Some(k));
+            last = Some(k);
         }
     }
-    Ok((lo, solves))
+    let (Some(kf), Some(kl)) = (first, last) else {
+        return Ok(None);
+    };
+    // Bisection in log eps between a failing and an existing scan point.
+    let mut edge = |mut good: R, mut bad: R| -> Result<R, SteadyError<R>> {
+        while (good - bad).abs() > rtol * good.max(bad) {
+            let mid = (good * bad).sqrt();
+            solves += 1;
+            if exists(c, nu_bar, height, mid)? {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        Ok(good)
+    };
+    let pick = |k: usize| scan.get(k).copied().unwrap_or(R::ZERO);
+    let eps_min = if kf == 0 {
+        pick(0)
+    } else {
+        edge(pick(kf), pick(kf - 1))?
+    };
+    let eps_max = if kl + 1 == scan.len() {
+        pick(kl)
+    } else {
+        edge(pick(kl), pick(kl + 1))?
+    };
+    Ok(Some(ExistenceBand {
+        eps_min,
+        eps_max,
+        gap,
+        solves,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn g_is_negative_exactly_below_the_critical_eps() {
+        let c = Coefficients::new(0.798f64).unwrap();
+        for &nu in &[0.01, 0.12, 0.31, 0.6, 0.85] {
+            let probe = Couette::new(c, 1.0, -1e-3, 180.0).unwrap();
+            let ec = probe.critical_eps(nu);
+            let below = Couette::new(c, 1.0, -(0.999 * ec).sqrt(), 180.0).unwrap();
+            let above = Couette::new(c, 1.0, -(1.001 * ec).sqrt(), 180.0).unwrap();
+            assert!(
+                below.local(nu).g < 0.0 && above.local(nu).g > 0.0,
+                "nu = {nu}"
+            );
+            // F > 0: kappa P'/P > 0 and lambda <= 0.
+            assert!(below.local(nu).f > 0.0);
+        }
+    }
+
+    #[test]
+    fn rejects_bad_parameters_and_grids() {
+        let c = Coefficients::new(0.798f64).unwrap();
+        assert_eq!(
+            Couette::new(c, 0.0, -1e-3, 180.0).err(),
+            Some(SteadyError::InvalidPressure)
+        );
+        assert_eq!(
+            Couette::new(c, 0.1, 0.0, 180.0).err(),
+            Some(SteadyError::InvalidShearStress)
+        );
+        let prob = Couette::new(c, 0.1, -0.0017, 180.0).unwrap();
+        let sol = prob.solve(0.12, Method::Quadrature, 1e-12).unwrap();
+        let (mut a, mut b, mut u) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        assert_eq!(
+            prob.fill(&sol, &[0.0, 91.0], &mut a, &mut b, &mut u),
+            Err(SteadyError::InvalidGrid)
+        );
+        assert_eq!(
+            prob.fill(&sol, &[0.0], &mut a, &mut b, &mut u),
+            Err(SteadyError::InvalidGrid)
+        );
+        assert_eq!(
+            prob.solve(0.95, Method::Quadrature, 1e-12).err(),
+            Some(SteadyError::InvalidMeanDensity)
+        );
+    }
 }
