@@ -28,7 +28,7 @@ fn setup(integrator: Integrator, force: NormalForce, spt: f64) -> CollisionSetup
 fn near_normal_impacts_stick_with_beta_0() {
     // cot gamma = 1e4: the tangential force is 1e-4 of the normal one, no step slides, and
     // beta is the sticking oscillator's beta_0 at the end of the normal contact (0.782051 for
-    // overlap zero, 0.764152 at force zero). The error is first order in dt, ~1.15 t_c/dt^-1
+    // overlap zero, 0.764152 at force zero). The error is first order in dt, ~1.2-2 dt/t_c
     // (measured 7.3e-3 at t_c/200, 3.6e-4 at t_c/3200; test below): the tangential spring
     // force k_t u_t does not vanish when the contact ends, and the contact law's end-of-contact
     // weighting covers only the dashpot. At t_c/3200, 1e-3 is 2.8 times the measured error.
@@ -103,7 +103,8 @@ fn grazing_impacts_slide_on_walton_line() {
 fn measured_branches_cross_at_gamma_0() {
     // The measured crossover: where the sliding line fitted to the DEM (1 + beta = s cot
     // gamma, least squares over cot <= 0.5) meets the DEM's sticking plateau (beta at cot =
-    // 1e4). Within 2% of the analytic cot gamma_0 = (1 + beta_0)/(mu (1 + e) A) = 1.575 (the
+    // 1e4). Measured 1.5702, 0.3% from the analytic cot gamma_0 = (1 + beta_0)/(mu (1 + e) A) =
+    // 1.5753; assert 2% (the
     // plateau's first-order dt error, 1.4e-3 at t_c/800, moves it by 0.1%; the Coulomb slope
     // by 0.3%).
     let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 800.0);
@@ -187,7 +188,7 @@ fn without_a_tangential_dashpot_the_crossover_is_smooth_and_below_walton() {
 fn sphere_inertia_steepens_the_sliding_line_by_seven_sixths() {
     // A = 1 + m sigma^2/(4I): 3 for a disc (I = m sigma^2/8), 7/2 for a sphere's I = m
     // sigma^2/10 (the value the thesis's (3.31) uses). The sliding line's slope scales with A
-    // (ratio 7/6 to 0.3%, measured 0.05%) and the sticking beta_0 follows the lighter effective
+    // (ratio 7/6 to 0.3%, measured 1e-6) and the sticking beta_0 follows the lighter effective
     // mass M/A (to 1e-3 at t_c/3200, as for discs).
     let disc = setup(Integrator::AdamsBashforth2, NormalForce::Repulsive, 400.0);
     let mut sphere = disc;

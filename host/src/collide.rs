@@ -462,7 +462,7 @@ fn print_summary(
         "Walton slope",
         t.slope,
         "1.12442",
-        note("mu (1+e) A with A = 3 for discs; (3.31) writes A = 7/2 (spheres, 1.3199 with e = 0.8854); 1.12442 implies e = 0.874 (A=3) or 0.606 (A=7/2)")
+        note("mu (1+e) A with A = 3 for discs; (3.31) writes A = 7/2 (spheres, 1.3198 with e = 0.8854); 1.12442 implies e = 0.874 (A=3) or 0.606 (A=7/2)")
     );
     println!(
         "{:<14} {:>12.6} {:>12}  (1 + beta_0)/slope; gamma_0 = {:.4} rad = {:.2} deg; the thesis prints none",
