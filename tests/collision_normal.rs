@@ -254,3 +254,18 @@ fn a_touch_exactly_on_a_step_is_a_first_order_boundary_case_of_the_core() {
         "{on_step:.2e} {off_step:.2e}"
     );
 }
+
+#[test]
+fn the_experiment_runs_in_f32() {
+    // The kernel is generic over the float type. In f32 the positions (~5) carry 5e-7 of
+    // round-off, so impacts must move the discs by more than that per step: speed 1 at t_c/100
+    // (4e-4 per step) resolves e as well as f64 does there (measured 3.4e-5; f64 5.7e-5 worst over
+    // phases); 2e-3 leaves room for f32's round-off on other platforms' libm-free paths.
+    use granshear_kernel::collision::experiment::CollisionSetup as Setup;
+    let s = Setup::<f32>::thesis(Integrator::AdamsBashforth2, 100.0);
+    let size = Setup::<f32>::capacity().storage::<Frictional>();
+    let (mut r, mut i) = (vec![0.0f32; size.reals], vec![0u32; size.indices]);
+    let o = collide::<f32, Frictional>(&s, &Impact::new(1.0, 1e3), &mut r, &mut i).unwrap();
+    let e = s.normal_theory().unwrap().e;
+    assert!((o.e - e).abs() < 2e-3, "{} vs {e}", o.e);
+}

@@ -14,6 +14,11 @@
 //!   (thesis ch. 2), the particle storage, cell and neighbour lists, boundaries (bumpy walls with
 //!   their own equation of motion, Lees-Edwards), integrators (Adams-Bashforth-2, velocity
 //!   Verlet) and observables.
+//! - [`collision`]: what the contact law means for one collision (thesis ch. 3): the normal
+//!   restitution e and contact time in every damping regime for both end-of-contact criteria
+//!   (overlap zero, force zero) and eta_n from a target e; the sticking tangential restitution
+//!   beta_0 with the effective mass M/A, Walton's sliding line and gamma_0; and a two-body
+//!   collision run through [`dem::Sim`] that measures e, beta, the contact time and slip.
 //! - [`theory`]: kinetic theory of the sheared granular gas (thesis ch. 5-7): Jenkins-Richman
 //!   transport coefficients, uniform shear, steady Couette flow, linear stability
 //!   ([`theory::coeffs`] with exact nu-derivatives, [`theory::uniform`] and Bagnold,
