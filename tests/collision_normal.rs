@@ -260,7 +260,7 @@ fn the_experiment_runs_in_f32() {
     // The kernel is generic over the float type. In f32 the positions (~5) carry 5e-7 of
     // round-off, so impacts must move the discs by more than that per step: speed 1 at t_c/100
     // (4e-4 per step) resolves e as well as f64 does there (measured 3.4e-5; f64 5.7e-5 worst over
-    // phases); 2e-3 leaves room for f32's round-off on other platforms' libm-free paths.
+    // phases); 2e-3 leaves room for f32 round-off at other contact phases and speeds.
     use granshear_kernel::collision::experiment::CollisionSetup as Setup;
     let s = Setup::<f32>::thesis(Integrator::AdamsBashforth2, 100.0);
     let size = Setup::<f32>::capacity().storage::<Frictional>();

@@ -588,6 +588,66 @@ mod tests {
         assert!((c.eta_t - c.eta_n / 2.0).abs() < 1e-15);
     }
 
+    fn args(out: &Path) -> CollideArgs {
+        CollideArgs {
+            scene: None,
+            k_n: None,
+            eta_n: None,
+            e: None,
+            k_t: None,
+            eta_t: None,
+            mu: None,
+            repulsive: false,
+            inertia: 0.125,
+            integrator: IntegratorArg::Ab2,
+            steps_per_contact: 100.0,
+            speed: 0.01,
+            cot_min: 0.1,
+            cot_max: 10.0,
+            points: 5,
+            out: out.to_path_buf(),
+            force: false,
+            convergence: false,
+        }
+    }
+
+    #[test]
+    fn writes_the_csv_and_the_plot_and_refuses_to_overwrite() {
+        let dir = std::env::temp_dir().join(format!("granshear-collide-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        run(&args(&dir)).unwrap();
+        let csv = std::fs::read_to_string(dir.join("collide.csv")).unwrap();
+        let mut lines = csv.lines();
+        assert_eq!(
+            lines.next(),
+            Some("cot_gamma,beta_sim,beta_theory,e_sim,e_theory,slid")
+        );
+        assert_eq!(lines.count(), 5);
+        assert!(std::fs::read_to_string(dir.join("beta.svg"))
+            .unwrap()
+            .contains("<svg"));
+        let again = format!("{:#}", run(&args(&dir)).unwrap_err());
+        assert!(again.contains("--force"), "{again}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_scene_file_drives_the_run_and_a_bad_one_names_file_and_key() {
+        let dir = std::env::temp_dir().join(format!("granshear-scene-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let scene = dir.join("scene.toml");
+        std::fs::write(&scene, "[contact]\nk_n = 3000\ne = 0.85\nmu = 0.2\n").unwrap();
+        let mut a = args(&dir.join("out"));
+        a.scene = Some(scene.clone());
+        run(&a).unwrap();
+        std::fs::write(&scene, "[contact]\nk_t = true\n").unwrap();
+        a.force = true;
+        let err = format!("{:#}", run(&a).unwrap_err());
+        assert!(err.contains("scene.toml") && err.contains("`k_t`"), "{err}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
     #[test]
     fn errors_name_the_key() {
         let err = |s: &str| format!("{:#}", ContactInput::from_toml(s).unwrap_err());
