@@ -249,7 +249,8 @@ pub enum ExperimentError {
     /// The impact's speed, cot(gamma), spins or phase is out of range (named).
     Impact(&'static str),
     /// The discs were still in contact after `max_steps` steps (a critically or overdamped
-    /// linear law never lets them go).
+    /// linear law never lets them go; a strongly overdamped repulsive one lets them coast apart
+    /// over 2 eta_n/k_n after the force vanishes, which can exceed the default limit).
     DidNotSeparate {
         /// The step limit.
         steps: u32,
@@ -284,7 +285,8 @@ impl core::fmt::Display for ExperimentError {
             Self::Impact(what) => write!(f, "impact: {what}"),
             Self::DidNotSeparate { steps } => write!(
                 f,
-                "the discs were still in contact after {steps} steps (a critically or overdamped linear law never separates)"
+                "the discs were still in contact after {steps} steps (a critically or overdamped linear law never separates; \
+                 a strongly overdamped repulsive one coasts apart slowly, for 2 eta_n/k_n: raise max_steps)"
             ),
             Self::NoContact => write!(f, "the discs never touched"),
             Self::ShadowMismatch { step } => write!(
