@@ -250,7 +250,7 @@ pub enum ExperimentError {
     Impact(&'static str),
     /// The discs were still in contact after `max_steps` steps (a critically or overdamped
     /// linear law never lets them go; a strongly overdamped repulsive one lets them coast apart
-    /// over 2 eta_n/k_n after the force vanishes, which can exceed the default limit).
+    /// over eta_n/k_n after the force vanishes, which can exceed the default limit).
     DidNotSeparate {
         /// The step limit.
         steps: u32,
@@ -286,7 +286,7 @@ impl core::fmt::Display for ExperimentError {
             Self::DidNotSeparate { steps } => write!(
                 f,
                 "the discs were still in contact after {steps} steps (a critically or overdamped linear law never separates; \
-                 a strongly overdamped repulsive one coasts apart slowly, for 2 eta_n/k_n: raise max_steps)"
+                 a strongly overdamped repulsive one coasts apart slowly, for eta_n/k_n: raise max_steps)"
             ),
             Self::NoContact => write!(f, "the discs never touched"),
             Self::ShadowMismatch { step } => write!(
