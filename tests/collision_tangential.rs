@@ -130,35 +130,33 @@ fn measured_branches_cross_at_gamma_0() {
 }
 
 #[test]
-fn near_the_crossover_the_dem_is_not_walton_curve() {
-    // Characterisation, not a wish: the DEM curve between the branches, for the thesis's law
-    // at t_c/400 (docs/restitution.md has the plot and the explanation). If this fails, the
-    // contact law changed: update the docs.
-    // 1. Partial slip pulls beta below Walton's line before the crossover (cot 1.4: 0.556
-    //    against 0.584).
-    // 2. Up to cot = eta_t/(mu eta_n) = 2.5 the dashpot alone, -eta_t v_t, exceeds the cap
-    //    mu eta_n |v_n| at touch, so the contact slides from the first step; the core then
-    //    sets the spring to carry the whole Coulomb force (u_t = -F_t/k_t) although it was not
-    //    stretched that far, and the contact keeps sliding until v_t reverses. The spring's
-    //    stored force, charged without work, then drives beta above Walton's plateau, up to
-    //    1.38 at cot 2.45. Any beta > 1 creates energy: for equal discs the tangential kinetic
-    //    energy (M/2) g_t^2 + I w^2 after an impulse J is back at its initial value exactly at
-    //    beta = 1 (A = 3), and no spring-dashpot-Coulomb law can end above it. A DEM-core
-    //    defect, reported; this test pins it so that a fix shows up here.
-    // 3. Past cot 2.5 beta drops to ~0.70 and climbs towards beta_0 only slowly; where a step
-    //    near the end of contact slides (|F_n| -> 0 as the force changes sign) the stored
-    //    spring is truncated to ~0 and beta falls by up to 0.07 (cot 30).
+fn near_the_crossover_the_dem_stays_below_walton_and_never_creates_energy() {
+    // Characterisation of the DEM curve between the branches, for the thesis's law at t_c/400
+    // (docs/restitution.md has the plot and the explanation). If this fails, the contact law
+    // changed: update the docs.
+    // Up to cot = eta_t/(mu eta_n) = 2.5 the dashpot alone, -eta_t v_t, exceeds the Coulomb cap
+    // mu eta_n |v_n| at touch, so the contact slides from its first step. The stored spring is
+    // then only ever truncated to the Coulomb limit, never lengthened (it once was set to carry
+    // the whole Coulomb force, which stored energy never received and gave beta up to 1.38 here;
+    // any beta > 1 creates energy: for equal discs the tangential kinetic energy
+    // (M/2) g_t^2 + I w^2 after an impulse J is back at its initial value exactly at beta = 1,
+    // A = 3). Partial slip pulls beta below Walton's two branches around the crossover, and
+    // where a step near the end of contact slides (|F_n| -> 0 as the force changes sign) the
+    // spring is truncated towards 0, which lowers beta below beta_0 at large cot gamma.
     let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 400.0);
     let th = s.tangential_theory().unwrap();
-    let b14 = run(&s, 1.4).beta;
-    assert!(b14 < -1.0 + th.slope * 1.4 - 0.01, "{b14}");
-    let b2 = run(&s, 2.0).beta;
-    assert!(b2 > 1.0, "{b2}");
-    let b3 = run(&s, 3.0);
-    assert!(b3.beta < th.beta_0 - 0.03 && b3.slid(), "{b3:?}");
-    // With the sliding starting only at the very end, it starts late in the contact.
-    let (first, _) = b3.sliding_span.unwrap();
-    assert!(first > 0.85 * b3.duration, "{b3:?}");
+    for cot in [0.5, 1.0, 1.4, 1.6, 2.0, 2.45, 3.0, 5.0, 10.0, 30.0] {
+        let b = run(&s, cot).beta;
+        let walton = (-1.0 + th.slope * cot).min(th.beta_0);
+        println!("cot {cot}: beta {b:.4}, Walton {walton:.4}");
+        // Never above Walton's curve by more than the plateau's dt error (first order, 2.5e-3
+        // at t_c/400, docs/restitution.md), and never above 1.
+        assert!(
+            b < walton + 5e-3,
+            "cot {cot}: beta {b} above Walton's {walton}"
+        );
+        assert!(b < 1.0, "cot {cot}: beta {b} creates energy");
+    }
 }
 
 #[test]

@@ -36,7 +36,7 @@ fn golden_hash<M: Model>(integrator: Integrator, lees_edwards: bool) -> u64 {
 fn frictional_ab2_walls() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::AdamsBashforth2, false),
-        0xe40e_e911_03a0_2efa
+        0xb2e9_3053_5f0a_5827
     );
 }
 
@@ -44,7 +44,7 @@ fn frictional_ab2_walls() {
 fn frictional_vv_lees_edwards() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::VelocityVerlet, true),
-        0x176a_f2ad_f553_07d7
+        0xea84_3dd7_85e4_8dca
     );
 }
 

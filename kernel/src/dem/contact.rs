@@ -19,8 +19,12 @@
 //! F_i = F_n n + F_t t,   torque on i and on j: -(sigma/2) F_t   (2.9)-(2.10), (2.36)
 //! ```
 //!
-//! When sliding, the stored spring is truncated to k_t |u_t| = mu |F_n| (u_t = -F_t / k_t): the
-//! usual Cundall-Strack choice, which the thesis does not spell out (SPEC 1).
+//! When sliding, F_t = -+mu |F_n| and the stored spring is truncated to the Coulomb limit,
+//! k_t |u_t| <= mu |F_n| (Cundall-Strack; the thesis does not spell it out, SPEC 1). A spring
+//! shorter than that is kept as it is, never lengthened: setting it to carry the whole Coulomb
+//! force (u_t = -F_t / k_t) would store energy the contact never received when the dashpot
+//! alone exceeds the limit, and gives tangential restitutions beta > 1 (found by the restitution
+//! experiment, docs/restitution.md).
 //!
 //! ## The step in which a contact begins or ends
 //!
@@ -38,7 +42,9 @@
 //!
 //! (For s in (1/2, 1) the neighbouring step is out of contact, so this step also carries the part
 //! of that step's window that is in contact.) The first increment of u_t likewise counts only the
-//! time since first touch. This makes the restitution second-order in dt (measured in the
+//! time since first touch. At separation the tangential spring force also drops to zero at once
+//! (its stretch is not zero then), so in a receding step with s < 1 the tangential spring is
+//! weighted by w too. This makes the restitution second-order in dt (measured in the
 //! tests) instead of first-order. w >= 1/2 > 0, so the dashpot never adds energy.
 //!
 //! ## Totality
@@ -113,11 +119,18 @@ pub fn contact<R: Real, M: Model>(
     let overlap = p.diameter - r;
     let v_n = k.dvx * nx + k.dvy * ny;
     let window = v_n.abs() * dt;
-    let (w, first_fraction) = if overlap < window {
+    // `<=`: a pair that touched exactly at the previous step (overlap 0 there, not a contact)
+    // has s = 1 here and must carry that step's half window too.
+    let (w, first_fraction, w_spring) = if overlap <= window {
         let s = overlap / window;
-        (R::HALF + s, if v_n < R::ZERO { s } else { R::ONE })
+        let w = R::HALF + s;
+        if v_n < R::ZERO {
+            (w, s, R::ONE)
+        } else {
+            (w, R::ONE, w)
+        }
     } else {
-        (R::ONE, R::ONE)
+        (R::ONE, R::ONE, R::ONE)
     };
     let f_n = (p.k_n * overlap - w * p.eta_n * v_n).max(law.force_floor);
     if !M::ROTATION {
@@ -133,12 +146,15 @@ pub fn contact<R: Real, M: Model>(
     let half_d = p.diameter * R::HALF;
     let v_t = k.dvx * tx + k.dvy * ty - half_d * k.spin_sum;
     let mut u = u_t + v_t * dt * first_fraction;
-    let mut f_t = -p.k_t * u - w * p.eta_t * v_t;
+    let mut f_t = -w_spring * p.k_t * u - w * p.eta_t * v_t;
     let limit = p.mu * f_n.abs();
     let sliding = f_t.abs() > limit;
     if sliding {
         f_t = if f_t > R::ZERO { limit } else { -limit };
-        u = -f_t * law.inv_k_t;
+        // Truncate the spring to the Coulomb limit; never lengthen it (that would store
+        // energy the contact never received).
+        let cap = limit * law.inv_k_t;
+        u = u.max(-cap).min(cap);
     }
     Some(ContactForce {
         fx: f_n * nx + f_t * tx,
