@@ -1,6 +1,10 @@
-//! Shared helpers for granshear's integration tests: owned storage for kernel simulations.
+//! Shared helpers for granshear's integration tests: owned storage for kernel simulations, and
+//! the contact-law invariant checker that the fuzz target and the corpus replay share
+//! ([`contact_invariants`]).
 
 use granshear_kernel::dem::{Capacity, Model, Scene};
+
+pub mod contact_invariants;
 
 /// Owned buffers sized for a capacity and model.
 pub struct Storage {

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Fuzz the contact law for a bounded time (default 60 s), usable from CI.
+#
+#   fuzz/run.sh [SECONDS]            fuzz; new inputs go to a scratch corpus, not the committed one
+#   FUZZ_MERGE=1 fuzz/run.sh [SECS]  afterwards merge the inputs that add coverage into
+#                                    fuzz/corpus/contact_law/ (to commit them)
+#
+# The committed corpus fuzz/corpus/contact_law/ seeds the run (read-only). A violated invariant
+# or a panic stops the run with a non-zero exit, the crashing input saved under
+# fuzz/artifacts/contact_law/; replay it with
+#   cargo +nightly fuzz run contact_law fuzz/artifacts/contact_law/<file>
+# or through the stable checker by copying it into the corpus and running
+#   cargo test --test fuzz_corpus
+# Needs the nightly toolchain and cargo-fuzz (installed here if missing).
+set -euo pipefail
+
+seconds="${1:-60}"
+case "$seconds" in
+    '' | *[!0-9]*) echo "usage: fuzz/run.sh [SECONDS]" >&2; exit 2 ;;
+esac
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$here"
+
+if ! rustup run nightly rustc --version >/dev/null 2>&1; then
+    echo "fuzz/run.sh: the nightly toolchain is missing (rustup toolchain install nightly)" >&2
+    exit 1
+fi
+if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
+    echo "fuzz/run.sh: installing cargo-fuzz" >&2
+    cargo +nightly install --locked cargo-fuzz
+fi
+
+scratch="$here/target/scratch-corpus/contact_law"
+rm -rf "$scratch"
+mkdir -p "$scratch" "$here/artifacts/contact_law"
+log="$here/target/fuzz-contact_law.log"
+
+echo "fuzzing contact_law for ${seconds} s (seed corpus: $(ls corpus/contact_law | wc -l) files)"
+set +e
+cargo +nightly fuzz run contact_law "$scratch" corpus/contact_law -- \
+    -max_total_time="$seconds" -max_len=256 -print_final_stats=1 >"$log" 2>&1
+status=$?
+set -e
+grep -E '^INFO: seed corpus|^#[0-9]+ +(INITED|DONE)|^Done |^stat::|panicked|violated|SUMMARY|Test unit' \
+    "$log" || true
+
+runs="$(grep -Eo '^Done [0-9]+ runs' "$log" | grep -Eo '[0-9]+' || true)"
+if [ "$status" -ne 0 ]; then
+    echo "contact_law: FAILED (exit $status), see $log and fuzz/artifacts/contact_law/" >&2
+    exit "$status"
+fi
+echo "contact_law: ok, ${runs:-?} executions in ${seconds} s, $(ls "$scratch" | wc -l) new inputs"
+
+if [ "${FUZZ_MERGE:-0}" = 1 ]; then
+    before="$(ls corpus/contact_law | wc -l)"
+    cargo +nightly fuzz run contact_law corpus/contact_law "$scratch" -- -merge=1 -max_len=256 \
+        >>"$log" 2>&1
+    echo "merged: corpus/contact_law has $(ls corpus/contact_law | wc -l) files (was $before)"
+fi
