@@ -38,9 +38,9 @@
 //! - the normal dashpot never adds energy: its work rate -(F_n - k_n delta) d(delta)/dt =
 //!   (F_n - k_n delta) v_n <= 0, and its magnitude lies in [w_min, w_max] eta_n |v_n| with the
 //!   contact-window weights w in [1/2, 3/2] (unless the repulsive clamp acted); tolerance
-//!   (4 E (|k_n delta| + |F_n| + 1.5 eta_n |dv|) + 4 D (1 + |dv|)) |dv|, the rounding of the
-//!   subtraction F_n - k_n delta and of v_n, and D (the smallest subnormal) times |dv| for a
-//!   subnormal w eta_n;
+//!   (4 E (|k_n delta| + |F_n| + 1.5 eta_n |dv|) + 4 D (1 + |dv| + eta_n)) |dv|: the rounding
+//!   of the subtraction F_n - k_n delta and of v_n, and the absolute error D (the smallest
+//!   subnormal) of a subnormal w eta_n (times |dv|) or v_n (times eta_n);
 //! - sticking: the tangential dashpot's rate (F_t + k_t u_t) v_t = -w eta_t v_t^2 <= 0, its
 //!   magnitude in [1/2, 3/2] eta_t |v_t|, and the history moved by v_t dt times a fraction in
 //!   [0, 1]; a fresh contact (u_t = 0) opposes the slip, F_t v_t <= 0;
@@ -709,7 +709,10 @@ fn check_force<R: Real, M: Model>(
         let scale = k_delta.abs() + f_n.abs() + 1.5 * eta_n * dv;
         let rate = dash * v_n;
         ensure!(
-            le(rate, (4.0 * e * scale + 4.0 * den * (1.0 + dv)) * dv),
+            le(
+                rate,
+                (4.0 * e * scale + 4.0 * den * (1.0 + dv + eta_n)) * dv
+            ),
             "the normal dashpot adds energy: (F_n - k_n delta) v_n = {rate:e} > 0 \
              (F_n = {f_n:e}, k_n delta = {k_delta:e}, v_n = {v_n:e})"
         );
@@ -718,7 +721,7 @@ fn check_force<R: Real, M: Model>(
         // Overflow error (a known limitation, inputs far outside the safe bound).
         let saturated = c.f_n == -R::MAX && !strict;
         if !clamped && !saturated {
-            let tol = 4.0 * e * scale + 4.0 * e * eta_n * dv + 4.0 * den * (1.0 + dv);
+            let tol = 4.0 * e * scale + 4.0 * e * eta_n * dv + 4.0 * den * (1.0 + dv + eta_n);
             let a = eta_n * v_n.abs();
             ensure!(
                 le(0.5 * a - tol, dash.abs()) && le(dash.abs(), 1.5 * a + tol),
@@ -789,11 +792,14 @@ fn check_tangential<R: Real>(
         let scale = k_t_u.abs() + f_t.abs() + 1.5 * eta_t * big_v;
         let rate = dash * v_t;
         ensure!(
-            le(rate, (4.0 * e * scale + 4.0 * den * (1.0 + big_v)) * big_v),
+            le(
+                rate,
+                (4.0 * e * scale + 4.0 * den * (1.0 + big_v + eta_t)) * big_v
+            ),
             "the tangential dashpot adds energy: (F_t + k_t u_t) v_t = {rate:e} > 0 \
              (F_t = {f_t:e}, k_t u_t = {k_t_u:e}, v_t = {v_t:e})"
         );
-        let tol = 4.0 * e * scale + 4.0 * e * eta_t * big_v + 4.0 * den * (1.0 + big_v);
+        let tol = 4.0 * e * scale + 4.0 * e * eta_t * big_v + 4.0 * den * (1.0 + big_v + eta_t);
         let a = eta_t * v_t.abs();
         ensure!(
             le(0.5 * a - tol, dash.abs()) && le(dash.abs(), 1.5 * a + tol),
