@@ -163,3 +163,19 @@ fn replay() {
     println!("lenient: {:?}", check_contact_case(&bytes));
     println!("strict: {:?}", check_contact_case_strict(&bytes));
 }
+
+/// The safe bound of the Overflow invariant is honest on both sides: every input at 1e75
+/// (worst signs of the seed `all-at-safe-bound`) stays finite, while at 1e100 the torque is
+/// genuinely beyond f64 (1e400) and the law reports Overflow.
+#[test]
+fn overflow_needs_genuinely_huge_input() {
+    use granshear_kernel::dem::contact::{contact_checked, ContactError};
+    use granshear_kernel::dem::Frictional;
+    let run = |name: &str| {
+        let (_, case) = seed_cases().into_iter().find(|(n, _)| *n == name).unwrap();
+        let law = case.params.validate().unwrap();
+        contact_checked::<f64, Frictional>(&law, &case.kin, case.u_t, case.dt)
+    };
+    assert!(matches!(run("all-at-safe-bound"), Ok(Some(_))));
+    assert_eq!(run("all-1e100-overflows"), Err(ContactError::Overflow));
+}
