@@ -1,6 +1,10 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
+mod bench;
 mod cli;
+mod output;
+mod stability;
+mod steady;
 
 use clap::Parser;
 

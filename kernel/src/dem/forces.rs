@@ -1,80 +1,143 @@
-//! The pair loop: the contact law over the neighbour list, accumulating forces and torques and
-//! updating each entry's tangential history. One monomorphic loop per (boundary, model).
+//! The pair loop: the contact law over the neighbour list, accumulating forces and torques,
+//! updating each entry's tangential history, and finishing each free disc as soon as its force
+//! is final (module [`integrate`](super::integrate), "Fused with the pair loop"). One
+//! monomorphic loop per (boundary, model, scheme).
+//!
+//! Summation order (pinned by the golden hashes): disc i's force is the contributions of rows
+//! k < i (as partner, in increasing k) accumulated from zero, plus the sum of its own row
+//! accumulated from zero in row order.
 
 use super::boundary::Images;
-use super::contact::{contact, PairKinematics};
+use super::contact::{contact, ContactForce, PairKinematics};
+use super::integrate::{Discs, Update};
 use super::model::Model;
 use super::params::ContactLaw;
 use crate::Real;
 
-/// The arrays the pair loop reads and writes (all of length n, spin/torque/history empty for
-/// non-rotating models).
-pub(crate) struct PairArrays<'s, R> {
-    pub x: &'s [R],
-    pub y: &'s [R],
-    pub vx: &'s [R],
-    pub vy: &'s [R],
-    pub spin: &'s [R],
-    pub fx: &'s mut [R],
-    pub fy: &'s mut [R],
-    pub torque: &'s mut [R],
+/// The neighbour list the loop walks.
+pub(crate) struct Rows<'s, R> {
     pub start: &'s [u32],
     pub partner: &'s [u32],
+    /// One tangential history per entry (empty for non-rotating models).
     pub history: &'s mut [R],
 }
 
-/// Adds the contact forces of every listed pair to `fx`, `fy` (and `torque`), which the caller
-/// zeroed; returns the number of touching pairs. Invariant (from the list build): every partner
-/// index is below n and every row lies inside `partner`.
-pub(crate) fn accumulate<R: Real, I: Images<R>, M: Model>(
+/// One disc's position, velocity and spin (zero for non-rotating models).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Disc<R> {
+    pub pos: [R; 2],
+    pub vel: [R; 2],
+    pub spin: R,
+}
+
+impl<R: Real> Disc<R> {
+    #[inline(always)]
+    pub fn of<M: Model>(i: usize, pos: &[[R; 2]], vel: &[[R; 2]], spin: &[R]) -> Self {
+        Self {
+            pos: pos[i],
+            vel: vel[i],
+            spin: if M::ROTATION { spin[i] } else { R::ZERO },
+        }
+    }
+}
+
+/// The contact of a listed pair (i = `me`, j = `other`) with its history entry (`None` for
+/// non-rotating models): `None` if they do not touch, and then a stale history is dropped.
+#[inline(always)]
+pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
     law: &ContactLaw<R>,
     images: &I,
     dt: R,
-    a: PairArrays<'_, R>,
-) -> u32 {
-    let mut touching = 0u32;
-    let n = a.x.len();
+    me: &Disc<R>,
+    other: &Disc<R>,
+    history: Option<&mut R>,
+) -> Option<ContactForce<R>> {
+    let d2 = law.params().diameter * law.params().diameter;
+    let (dx, dy, dvx_image) =
+        images.image(me.pos[0] - other.pos[0], me.pos[1] - other.pos[1], R::ZERO);
+    if !(dx * dx + dy * dy < d2) {
+        if let Some(h) = history {
+            if *h != R::ZERO {
+                *h = R::ZERO;
+            }
+        }
+        return None;
+    }
+    let k = PairKinematics {
+        dx,
+        dy,
+        dvx: me.vel[0] - other.vel[0] + dvx_image,
+        dvy: me.vel[1] - other.vel[1],
+        spin_sum: me.spin + other.spin,
+    };
+    let u_t = history.as_deref().copied().unwrap_or(R::ZERO);
+    let c = contact::<R, M>(law, &k, u_t, dt)?;
+    if let Some(h) = history {
+        *h = c.u_t;
+    }
+    Some(c)
+}
+
+/// What the loop reports.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Sweep<R> {
+    /// Touching pairs.
+    pub touching: u32,
+    /// Largest squared displacement of a free disc.
+    pub max_d2: R,
+}
+
+/// Runs the pair loop over all n = pos.len() discs and finishes the `free` first ones with
+/// `update`; wall discs (index >= free) keep their accumulated force for the walls. `images`
+/// gives the minimum image at the current time, `wrap` puts moved discs back into the box (at
+/// the new time). Invariant (from the list build): partners are < n, rows lie inside `partner`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
+    law: &ContactLaw<R>,
+    images: &I,
+    wrap: &I,
+    dt: R,
+    free: usize,
+    rows: Rows<'_, R>,
+    d: &mut Discs<'_, R>,
+    update: U,
+) -> Sweep<R> {
+    let mut out = Sweep::<R>::default();
+    let n = d.pos.len();
+    let d = &mut d.cut(n, M::ROTATION);
     for i in 0..n {
-        let (xi, yi, vxi, vyi) = (a.x[i], a.y[i], a.vx[i], a.vy[i]);
-        let wi = if M::ROTATION { a.spin[i] } else { R::ZERO };
+        let me = Disc::of::<M>(i, d.pos, d.vel, d.spin);
         let (mut fxi, mut fyi, mut ti) = (R::ZERO, R::ZERO, R::ZERO);
-        let row = a.start[i] as usize..a.start[i + 1] as usize;
-        for p in row {
-            let j = a.partner[p] as usize;
-            let (dx, dy, dvx) = images.image(xi - a.x[j], yi - a.y[j], vxi - a.vx[j]);
-            let k = PairKinematics {
-                dx,
-                dy,
-                dvx,
-                dvy: vyi - a.vy[j],
-                spin_sum: if M::ROTATION { wi + a.spin[j] } else { R::ZERO },
-            };
-            let u_t = if M::ROTATION { a.history[p] } else { R::ZERO };
-            match contact::<R, M>(law, &k, u_t, dt) {
-                Some(c) => {
-                    touching += 1;
-                    fxi += c.fx;
-                    fyi += c.fy;
-                    a.fx[j] -= c.fx;
-                    a.fy[j] -= c.fy;
-                    if M::ROTATION {
-                        ti += c.torque;
-                        a.torque[j] += c.torque;
-                        a.history[p] = c.u_t;
-                    }
-                }
-                None => {
-                    if M::ROTATION {
-                        a.history[p] = R::ZERO;
-                    }
+        for p in rows.start[i] as usize..rows.start[i + 1] as usize {
+            let j = rows.partner[p] as usize;
+            let other = Disc::of::<M>(j, d.pos, d.vel, d.spin);
+            let history = rows.history.get_mut(p);
+            if let Some(c) = pair_contact::<R, I, M>(law, images, dt, &me, &other, history) {
+                out.touching += 1;
+                fxi += c.fx;
+                fyi += c.fy;
+                let fj = &mut d.force[j];
+                fj[0] -= c.fx;
+                fj[1] -= c.fy;
+                if M::ROTATION {
+                    ti += c.torque;
+                    d.torque[j] += c.torque;
                 }
             }
         }
-        a.fx[i] += fxi;
-        a.fy[i] += fyi;
-        if M::ROTATION {
-            a.torque[i] += ti;
+        let [fx, fy] = d.force[i];
+        let f = [fx + fxi, fy + fyi];
+        let t = if M::ROTATION {
+            d.torque[i] + ti
+        } else {
+            R::ZERO
+        };
+        if i < free {
+            let moved = update.finish::<I, M>(i, f, t, d, wrap);
+            out.max_d2 = out.max_d2.max(moved);
+        } else {
+            d.force[i] = f;
         }
     }
-    touching
+    out
 }

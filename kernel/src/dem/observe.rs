@@ -1,9 +1,9 @@
 //! Observables into caller-provided storage: energies, momentum, binned y-profiles, and the
 //! state hash that golden tests pin.
 //!
-//! Conventions (crate docs): theta = <|c - u|^2> with c the disc velocity and u the slab's mean
+//! Conventions (crate docs): theta = `<|c - u|^2>` with c the disc velocity and u the slab's mean
 //! velocity (the full 2D fluctuation, twice the per-degree temperature); theta_rot =
-//! (I/m) <(omega - <omega>)^2>. Slab k of `bins` spans y in [-Delta/2 + k h, -Delta/2 + (k+1) h),
+//! (I/m) `<(omega - <omega>)^2>`. Slab k of `bins` spans y in [-Delta/2 + k h, -Delta/2 + (k+1) h),
 //! h = Delta / bins, and discs are counted by their centres. The area fraction of a slab is
 //! (count) (pi sigma^2 / 4) / (W h) (thesis (4.2) with centre counting).
 //!
@@ -35,10 +35,10 @@ impl<R: Real> Energies<R> {
 pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> Energies<R> {
     let p = sim.particles();
     let s = sim.scene();
-    let v2 =
-        p.vx.iter()
-            .zip(p.vy)
-            .fold(R::ZERO, |acc, (&vx, &vy)| acc + vx * vx + vy * vy);
+    let v2 = p
+        .vel
+        .iter()
+        .fold(R::ZERO, |acc, &[vx, vy]| acc + vx * vx + vy * vy);
     let w2 = p.spin.iter().fold(R::ZERO, |acc, &w| acc + w * w);
     Energies {
         translational: R::HALF * s.mass * v2,
@@ -50,8 +50,10 @@ pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> Energies<R> {
 pub fn momentum<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> (R, R) {
     let p = sim.particles();
     let m = sim.scene().mass;
-    let px = p.vx.iter().fold(R::ZERO, |a, &v| a + v);
-    let py = p.vy.iter().fold(R::ZERO, |a, &v| a + v);
+    let [px, py] = p
+        .vel
+        .iter()
+        .fold([R::ZERO; 2], |[sx, sy], &[vx, vy]| [sx + vx, sy + vy]);
     (m * px, m * py)
 }
 
@@ -86,11 +88,11 @@ pub struct Slab<R> {
     pub ux: R,
     /// Mean u_y.
     pub uy: R,
-    /// theta = <|c - u|^2>.
+    /// theta = `<|c - u|^2>`.
     pub theta: R,
     /// Mean spin.
     pub omega: R,
-    /// theta_rot = (I/m) <(omega - <omega>)^2>.
+    /// theta_rot = (I/m) `<(omega - <omega>)^2>`.
     pub theta_rot: R,
 }
 
@@ -135,13 +137,12 @@ impl<'a, R: Real> ProfileSums<'a, R> {
         let height = sim.scene().height;
         let scale = R::from_u32(bins as u32) / height;
         let y0 = -height * R::HALF;
-        for i in 0..p.x.len() {
-            let k = ((p.y[i] - y0) * scale).floor().to_f64();
+        for (i, (&[_, y], &[vx, vy])) in p.pos.iter().zip(p.vel).enumerate() {
+            let k = ((y - y0) * scale).floor().to_f64();
             if !(k >= 0.0 && k < bins as f64) {
                 continue;
             }
             let k = k as usize;
-            let (vx, vy) = (p.vx[i], p.vy[i]);
             self.count[k] += R::ONE;
             self.vx[k] += vx;
             self.vy[k] += vy;
@@ -187,8 +188,8 @@ impl<'a, R: Real> ProfileSums<'a, R> {
     }
 }
 
-/// FNV-1a over the bits of every disc's position, velocity and spin, the walls and the clock:
-/// the golden hash. Equal hashes mean bit-identical states.
+/// FNV-1a over every disc's identity and the bits of its position, velocity and spin (in
+/// storage order), the walls and the clock: the golden hash. Equal hashes mean bit-identical states.
 pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> u64 {
     let mut h = 0xcbf2_9ce4_8422_2325u64;
     let mut eat = |x: u64| {
@@ -198,10 +199,17 @@ pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> u64 {
         }
     };
     let p = sim.particles();
-    for a in [p.x, p.y, p.vx, p.vy, p.spin] {
-        for &v in a {
-            eat(v.to_bits_u64());
+    for &id in p.id {
+        eat(u64::from(id));
+    }
+    for a in [p.pos, p.vel] {
+        for &[x, y] in a {
+            eat(x.to_bits_u64());
+            eat(y.to_bits_u64());
         }
+    }
+    for &w in p.spin {
+        eat(w.to_bits_u64());
     }
     let c = sim.clock();
     for w in &c.walls {

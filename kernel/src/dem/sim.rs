@@ -13,10 +13,10 @@ use core::marker::PhantomData;
 use super::boundary::{wrap, Boundary, Images, LeesEdwards, PeriodicX, WallParams, WallState};
 use super::cells::Grid;
 use super::error::{InitError, SetupError, StepError};
-use super::forces::{accumulate, PairArrays};
-use super::integrate;
+use super::forces::{sweep, Rows, Sweep};
+use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
-use super::neighbours::{carry_history, ListRef, Search};
+use super::neighbours::{carry_history, gather, ListRef, Search};
 use super::params::ContactLaw;
 use super::scene::{Integrator, Scene};
 use super::storage::{Buffers, Capacity, CapacityError};
@@ -36,16 +36,13 @@ pub struct Clock<R> {
     pub walls: [WallState<R>; 2],
     /// x offset of the upper Lees-Edwards image, in [0, W).
     pub seam_offset: R,
-    /// Whether the force arrays hold valid forces of the current state (velocity Verlet) or of
-    /// the previous step (Adams-Bashforth-2).
+    /// Whether the previous-force arrays hold the forces of the last pair loop (F(t - dt) for
+    /// Adams-Bashforth-2, F(t) for velocity Verlet).
     pub forces_valid: bool,
     /// Bound on the displacement of any disc since the last rebuild.
     pub displacement: R,
     /// |seam drift| since the last rebuild.
     pub seam_drift: R,
-    /// Whether the current and previous force arrays have traded buffers an odd number of
-    /// times (restoring a checkpoint must carve them the same way round).
-    pub forces_swapped: bool,
     /// Whether a neighbour list is built.
     pub list_valid: bool,
     /// Which of the two list buffers is current.
@@ -78,17 +75,17 @@ pub struct Sim<'a, R: Real, M: Model> {
     model: PhantomData<M>,
 }
 
-/// Read access to the discs (all slices of length N: free particles only).
+/// Read access to the discs (all slices of length N: free particles only), in storage order.
+/// The storage order changes at every neighbour-list rebuild (the discs are kept in cell
+/// order); `id` is each disc's permanent identity (its index at creation).
 #[derive(Clone, Copy, Debug)]
 pub struct ParticleView<'s, R> {
-    /// x in [0, W).
-    pub x: &'s [R],
-    /// y.
-    pub y: &'s [R],
-    /// vx.
-    pub vx: &'s [R],
-    /// vy.
-    pub vy: &'s [R],
+    /// Identity of the disc in each storage slot.
+    pub id: &'s [u32],
+    /// Positions [x, y], x in [0, W).
+    pub pos: &'s [[R; 2]],
+    /// Velocities [vx, vy].
+    pub vel: &'s [[R; 2]],
     /// Spin (empty for non-rotating models).
     pub spin: &'s [R],
 }
@@ -103,6 +100,38 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         reals: &'a mut [R],
         indices: &'a mut [u32],
     ) -> Result<Self, SetupError> {
+        let (law, grid) = Self::check(scene, cap)?;
+        let mut b = Buffers::carve::<M>(cap, reals, indices)?;
+        for s in b.row_start.iter_mut() {
+            s.fill(0);
+        }
+        let mut sim = Self::assemble(scene, law, b, grid, cap, Clock::default());
+        sim.reset_state();
+        Ok(sim)
+    }
+
+    /// Continues a simulation from a checkpoint: `reals` and `indices` hold the buffers of a
+    /// `Sim` of the same scene, capacity and model (saved between steps) and `clock` its
+    /// [`Clock`]. The run then continues bit-identically: the buffers hold every disc, the
+    /// neighbour lists with their tangential histories and the previous forces the integrator
+    /// needs.
+    pub fn resume(
+        scene: &Scene<R>,
+        cap: &Capacity,
+        reals: &'a mut [R],
+        indices: &'a mut [u32],
+        clock: Clock<R>,
+    ) -> Result<Self, SetupError> {
+        let (law, grid) = Self::check(scene, cap)?;
+        let b = Buffers::carve::<M>(cap, reals, indices)?;
+        if clock.list > 1 {
+            return Err(SetupError::BadCheckpoint);
+        }
+        Ok(Self::assemble(scene, law, b, grid, cap, clock))
+    }
+
+    /// Validates the scene against the capacity; returns the law and the cell grid.
+    fn check(scene: &Scene<R>, cap: &Capacity) -> Result<(ContactLaw<R>, Grid<R>), SetupError> {
         let law = scene.validate()?;
         let n = scene.discs();
         if n > cap.particles || n > u32::MAX as usize {
@@ -123,39 +152,40 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 Grid::new(scene.width, -half, half, cutoff, true, cap.cells)?
             }
         };
-        let mut b = Buffers::carve::<M>(cap, reals, indices)?;
-        for s in b.row_start.iter_mut() {
-            s.fill(0);
-        }
-        let mut sim = Self {
+        Ok((law, grid))
+    }
+
+    fn assemble(
+        scene: &Scene<R>,
+        law: ContactLaw<R>,
+        b: Buffers<'a, R>,
+        grid: Grid<R>,
+        cap: &Capacity,
+        clock: Clock<R>,
+    ) -> Self {
+        Self {
             scene: *scene,
             law,
             b,
             grid,
             per_row: cap.neighbours,
             free: scene.particles,
-            n,
+            n: scene.discs(),
             wall_discs: scene.wall_discs(),
-            clock: Clock::default(),
+            clock,
             model: PhantomData,
-        };
-        sim.reset_state();
-        Ok(sim)
+        }
     }
 
     fn reset_state(&mut self) {
         let n = self.n;
         for a in [
-            &mut self.b.x,
-            &mut self.b.y,
-            &mut self.b.vx,
-            &mut self.b.vy,
-            &mut self.b.fx,
-            &mut self.b.fy,
-            &mut self.b.fx_prev,
-            &mut self.b.fy_prev,
+            &mut self.b.pos,
+            &mut self.b.vel,
+            &mut self.b.force,
+            &mut self.b.force_prev,
         ] {
-            a[..n].fill(R::ZERO);
+            a[..n].fill([R::ZERO; 2]);
         }
         if M::ROTATION {
             for a in [
@@ -165,6 +195,9 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             ] {
                 a[..n].fill(R::ZERO);
             }
+        }
+        for (k, id) in self.b.id[..n].iter_mut().enumerate() {
+            *id = k as u32;
         }
         self.clock = Clock::default();
         self.place_walls();
@@ -184,25 +217,24 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     pub fn particles(&self) -> ParticleView<'_, R> {
         let f = self.free;
         ParticleView {
-            x: &self.b.x[..f],
-            y: &self.b.y[..f],
-            vx: &self.b.vx[..f],
-            vy: &self.b.vy[..f],
+            id: &self.b.id[..f],
+            pos: &self.b.pos[..f],
+            vel: &self.b.vel[..f],
             spin: if M::ROTATION { &self.b.spin[..f] } else { &[] },
         }
     }
 
-    /// Sets free disc `i` (ignored if i >= N; the spin is ignored by non-rotating models).
-    /// x is wrapped into [0, W). Invalidates the neighbour list and the stored forces.
-    pub fn set_particle(&mut self, i: usize, pos: (R, R), vel: (R, R), spin: R) {
-        if i >= self.free {
+    /// Sets the free disc with identity `id` (ignored if there is none; the spin is ignored by
+    /// non-rotating models). x is wrapped into [0, W). Invalidates the neighbour list and the
+    /// stored forces.
+    pub fn set_particle(&mut self, id: usize, pos: (R, R), vel: (R, R), spin: R) {
+        let f = self.free;
+        let Some(i) = self.b.id[..f].iter().position(|&k| k as usize == id) else {
             return;
-        }
+        };
         let lx = self.scene.width;
-        self.b.x[i] = pos.0 - lx * (pos.0 / lx).floor();
-        self.b.y[i] = pos.1;
-        self.b.vx[i] = vel.0;
-        self.b.vy[i] = vel.1;
+        self.b.pos[i] = [pos.0 - lx * (pos.0 / lx).floor(), pos.1];
+        self.b.vel[i] = [vel.0, vel.1];
         if M::ROTATION {
             self.b.spin[i] = spin;
         }
@@ -247,7 +279,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 let x = rng.uniform::<R>() * lx;
                 let y = y_lo + rng.uniform::<R>() * (y_hi - y_lo);
                 let clear = (0..i).all(|j| {
-                    let (dx, dy) = (x - self.b.x[j], y - self.b.y[j]);
+                    let [xj, yj] = self.b.pos[j];
+                    let (dx, dy) = (x - xj, y - yj);
                     let (dx, dy, _) = match self.scene.boundary {
                         Boundary::Walls(_) => images.image(dx, dy, R::ZERO),
                         Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
@@ -255,8 +288,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                     dx * dx + dy * dy >= d2
                 });
                 if clear {
-                    self.b.x[i] = x;
-                    self.b.y[i] = y;
+                    self.b.pos[i] = [x, y];
                     placed = true;
                     break;
                 }
@@ -271,18 +303,17 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let scale = (theta / (R::TWO * self.scene.mass)).sqrt();
         let f = self.free;
         for i in 0..f {
-            self.b.vx[i] = scale * rng.normal::<R>();
-            self.b.vy[i] = scale * rng.normal::<R>();
+            let vx = scale * rng.normal::<R>();
+            self.b.vel[i] = [vx, scale * rng.normal::<R>()];
         }
         if f > 0 {
             let inv = R::ONE / R::from_u32(f as u32);
-            let mx = self.b.vx[..f].iter().fold(R::ZERO, |s, &v| s + v) * inv;
-            let my = self.b.vy[..f].iter().fold(R::ZERO, |s, &v| s + v) * inv;
-            for v in self.b.vx[..f].iter_mut() {
-                *v -= mx;
-            }
-            for v in self.b.vy[..f].iter_mut() {
-                *v -= my;
+            let [mx, my] = self.b.vel[..f]
+                .iter()
+                .fold([R::ZERO; 2], |[sx, sy], &[vx, vy]| [sx + vx, sy + vy]);
+            let (mx, my) = (mx * inv, my * inv);
+            for v in self.b.vel[..f].iter_mut() {
+                *v = [v[0] - mx, v[1] - my];
             }
         }
         Ok(())
@@ -334,10 +365,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             let first = self.free + w * nw;
             for k in 0..nw {
                 let i = first + k;
-                self.b.x[i] = wrap(R::from_u32(k as u32) * spacing + shift, lx);
-                self.b.y[i] = y;
-                self.b.vx[i] = wall.u;
-                self.b.vy[i] = R::ZERO;
+                self.b.pos[i] = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
+                self.b.vel[i] = [wall.u, R::ZERO];
             }
         }
     }
@@ -352,8 +381,10 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         -p.gamma * (u - target) + self.clock.walls[w].f_ex / mass
     }
 
-    /// Rebuilds the neighbour list if the skin may have been crossed (or none exists). On
-    /// error the old list stays in force and the state is unchanged.
+    /// Rebuilds the neighbour list if the skin may have been crossed (or none exists), after
+    /// putting the free discs in cell order (neighbours then sit close in memory). On error the
+    /// discs are put back in their old order and the old list stays in force: the state is
+    /// unchanged.
     fn ensure_list(&mut self) -> Result<bool, StepError> {
         let c = &self.clock;
         // Written so that a NaN displacement forces a rebuild (which then reports it).
@@ -361,24 +392,41 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             return Ok(false);
         }
         self.check_discs()?;
-        let n = self.n;
+        let (n, free) = (self.n, self.free);
         let cutoff = self.scene.contact.diameter + self.scene.skin;
         let (periodic, le) = (self.periodic_x(), self.le_images());
         let had_list = self.clock.list_valid;
         let new = 1 - self.clock.list as usize;
         let b = &mut self.b;
         self.grid.bin(
-            &b.x[..n],
-            &b.y[..n],
+            &b.pos[..n],
             &mut b.cell_of[..n],
             &mut b.cell_items[..n],
             b.cell_start,
         );
+        // The new order: free discs cell by cell, wall discs where they are. `cell_of` is free
+        // after binning and holds it (new index k was old index order[k]).
+        let order = &mut b.cell_of[..n];
+        let mut k = 0;
+        for &item in b.cell_items[..n].iter() {
+            if (item as usize) < free {
+                order[k] = item;
+                k += 1;
+            }
+        }
+        for (w, o) in order.iter_mut().enumerate().skip(free) {
+            *o = w as u32;
+        }
+        reorder::<R, M>(b, false, new, n, free);
+        invert_order(b, new, n);
+        for item in b.cell_items[..n].iter_mut() {
+            *item = b.partner[new][*item as usize];
+        }
         let (new_start, old_start) = split_pair(&mut b.row_start, new);
         let (new_partner, old_partner) = split_pair(&mut b.partner, new);
-        let (x, y, items, starts) = (&b.x[..n], &b.y[..n], &b.cell_items[..n], &*b.cell_start);
-        let (grid, free, per_row) = (&self.grid, self.free, self.per_row);
-        match self.scene.boundary {
+        let (pos, items, starts) = (&b.pos[..n], &b.cell_items[..n], &*b.cell_start);
+        let (grid, per_row) = (&self.grid, self.per_row);
+        let built = match self.scene.boundary {
             Boundary::Walls(_) => Search {
                 grid,
                 images: periodic,
@@ -387,7 +435,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 free,
                 per_row,
             }
-            .build(x, y, items, starts, new_start, new_partner),
+            .build(pos, items, starts, new_start, new_partner),
             Boundary::LeesEdwards { .. } => Search {
                 grid,
                 images: le,
@@ -396,8 +444,20 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 free,
                 per_row,
             }
-            .build(x, y, items, starts, new_start, new_partner),
-        }?;
+            .build(pos, items, starts, new_start, new_partner),
+        };
+        if let Err(e) = built {
+            // Undo the reordering: gather with the inverse order.
+            invert_order(b, new, n);
+            reorder::<R, M>(b, true, new, n, free);
+            return Err(StepError::Capacity(match e {
+                CapacityError::Neighbours { particle, capacity } => CapacityError::Neighbours {
+                    particle: b.id.get(particle).map_or(particle, |&id| id as usize),
+                    capacity,
+                },
+                other => other,
+            }));
+        }
         if M::ROTATION {
             let (new_hist, old_hist) = split_pair(&mut b.history, new);
             if had_list {
@@ -406,7 +466,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                     partner: old_partner,
                     history: old_hist,
                 };
-                carry_history(&old, n, new_start, new_partner, new_hist);
+                carry_history(&old, &b.cell_of[..n], new_start, new_partner, new_hist);
             } else {
                 let pairs = new_start[n] as usize;
                 new_hist[..pairs].fill(R::ZERO);
@@ -420,71 +480,124 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(true)
     }
 
+    /// The elastic energy stored in the contacts: sum over touching pairs of k_n delta^2 / 2
+    /// plus, for rotating models, k_t u_t^2 / 2 (the tangential springs' histories). With the
+    /// kinetic energies it is the conserved total of an elastic (eta = 0), frictionless gas.
+    pub fn contact_energy(&self) -> R {
+        if !self.clock.list_valid {
+            return R::ZERO;
+        }
+        let (n, l) = (self.n, self.clock.list as usize);
+        let p = self.scene.contact;
+        let d2 = p.diameter * p.diameter;
+        let (periodic, le) = (self.periodic_x(), self.le_images());
+        let (start, partner) = (&self.b.row_start[l], &self.b.partner[l]);
+        let mut energy = R::ZERO;
+        for i in 0..n {
+            for q in start[i] as usize..start[i + 1] as usize {
+                let j = partner[q] as usize;
+                let ([xi, yi], [xj, yj]) = (self.b.pos[i], self.b.pos[j]);
+                let (dx, dy) = (xi - xj, yi - yj);
+                let (dx, dy, _) = match self.scene.boundary {
+                    Boundary::Walls(_) => periodic.image(dx, dy, R::ZERO),
+                    Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
+                };
+                let r2 = dx * dx + dy * dy;
+                if r2 < d2 {
+                    let overlap = p.diameter - r2.sqrt();
+                    energy += R::HALF * p.k_n * overlap * overlap;
+                    if M::ROTATION {
+                        let u = self.b.history[l][q];
+                        energy += R::HALF * p.k_t * u * u;
+                    }
+                }
+            }
+        }
+        energy
+    }
+
     /// Every free disc finite and (with walls) between the walls.
     fn check_discs(&self) -> Result<(), StepError> {
         let half = self.scene.height * R::HALF;
         let walls = matches!(self.scene.boundary, Boundary::Walls(_));
         let f = self.free;
         let b = &self.b;
-        for (i, (((&x, &y), &vx), &vy)) in b.x[..f]
-            .iter()
-            .zip(&b.y[..f])
-            .zip(&b.vx[..f])
-            .zip(&b.vy[..f])
-            .enumerate()
-        {
+        for (i, (&[x, y], &[vx, vy])) in b.pos[..f].iter().zip(&b.vel[..f]).enumerate() {
+            let particle = b.id[i] as usize;
             if !(x.is_finite() && y.is_finite() && vx.is_finite() && vy.is_finite()) {
-                return Err(StepError::NonFinite { particle: i });
+                return Err(StepError::NonFinite { particle });
             }
             if walls && !(y > -half && y < half) {
-                return Err(StepError::Escaped { particle: i });
+                return Err(StepError::Escaped { particle });
             }
         }
         Ok(())
     }
 
-    /// Zeroes the force arrays and runs the pair loop; sets the walls' F_ex.
-    fn compute_forces(&mut self) -> u32 {
+    /// Runs the fused pair loop with `update` (module [`integrate`]); the walls' F_ex are then
+    /// summed from their discs, whose accumulators are cleared. Discs that move are wrapped with
+    /// the seam offset `wrap_offset` (that of the new time).
+    fn run_sweep<U: Update<R>>(&mut self, update: U, wrap_offset: R) -> Sweep<R> {
         let n = self.n;
-        self.b.fx[..n].fill(R::ZERO);
-        self.b.fy[..n].fill(R::ZERO);
-        if M::ROTATION {
-            self.b.torque[..n].fill(R::ZERO);
-        }
         let l = self.clock.list as usize;
-        let (periodic, le) = (self.periodic_x(), self.le_images());
-        let spin_len = if M::ROTATION { n } else { 0 };
+        let rot = if M::ROTATION { n } else { 0 };
         let pairs = self.b.row_start[l][n] as usize;
-        let arrays = PairArrays {
-            x: &self.b.x[..n],
-            y: &self.b.y[..n],
-            vx: &self.b.vx[..n],
-            vy: &self.b.vy[..n],
-            spin: &self.b.spin[..spin_len],
-            fx: &mut self.b.fx[..n],
-            fy: &mut self.b.fy[..n],
-            torque: &mut self.b.torque[..spin_len],
-            start: &self.b.row_start[l][..=n],
-            partner: &self.b.partner[l][..pairs],
+        let (periodic, le) = (self.periodic_x(), self.le_images());
+        let b = &mut self.b;
+        let rows = Rows {
+            start: &b.row_start[l][..=n],
+            partner: &b.partner[l][..pairs],
             history: if M::ROTATION {
-                &mut self.b.history[l][..pairs]
+                &mut b.history[l][..pairs]
             } else {
                 &mut []
             },
         };
-        let dt = self.scene.dt;
-        let touching = match self.scene.boundary {
-            Boundary::Walls(_) => accumulate::<R, _, M>(&self.law, &periodic, dt, arrays),
-            Boundary::LeesEdwards { .. } => accumulate::<R, _, M>(&self.law, &le, dt, arrays),
+        let mut d = Discs {
+            pos: &mut b.pos[..n],
+            vel: &mut b.vel[..n],
+            force: &mut b.force[..n],
+            force_prev: &mut b.force_prev[..n],
+            spin: &mut b.spin[..rot],
+            torque: &mut b.torque[..rot],
+            torque_prev: &mut b.torque_prev[..rot],
+        };
+        let (law, dt, free) = (&self.law, self.scene.dt, self.free);
+        let out = match self.scene.boundary {
+            Boundary::Walls(_) => {
+                sweep::<R, _, M, U>(law, &periodic, &periodic, dt, free, rows, &mut d, update)
+            }
+            Boundary::LeesEdwards { .. } => {
+                let wrap = LeesEdwards {
+                    offset: wrap_offset,
+                    ..le
+                };
+                sweep::<R, _, M, U>(law, &le, &wrap, dt, free, rows, &mut d, update)
+            }
         };
         let nw = self.wall_discs;
         for w in 0..2 {
-            let first = self.free + w * nw;
-            self.clock.walls[w].f_ex = self.b.fx[first..first + nw]
+            let discs = self.free + w * nw..self.free + (w + 1) * nw;
+            self.clock.walls[w].f_ex = self.b.force[discs.clone()]
                 .iter()
-                .fold(R::ZERO, |s, &f| s + f);
+                .fold(R::ZERO, |s, f| s + f[0]);
+            self.b.force[discs.clone()].fill([R::ZERO; 2]);
+            if M::ROTATION {
+                self.b.torque[discs].fill(R::ZERO);
+            }
         }
-        touching
+        out
+    }
+
+    /// The seam offset after this step.
+    fn next_seam_offset(&self) -> R {
+        match self.scene.boundary {
+            Boundary::LeesEdwards { speed } => wrap(
+                self.clock.seam_offset + R::TWO * speed * self.scene.dt,
+                self.scene.width,
+            ),
+            Boundary::Walls(_) => R::ZERO,
+        }
     }
 
     /// Advances the state by one step dt with the scene's integrator.
@@ -503,101 +616,86 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(())
     }
 
-    fn swap_forces(&mut self) {
-        let b = &mut self.b;
-        core::mem::swap(&mut b.fx, &mut b.fx_prev);
-        core::mem::swap(&mut b.fy, &mut b.fy_prev);
-        core::mem::swap(&mut b.torque, &mut b.torque_prev);
-        self.clock.forces_swapped = !self.clock.forces_swapped;
-    }
-
-    /// Thesis scheme (2.39)-(2.40): forces at t, then velocities and positions.
+    /// Thesis scheme (2.39)-(2.40), one fused pass: forces at t, then velocities and positions.
     fn step_ab2(&mut self) -> Result<StepReport, StepError> {
         let rebuilt = self.ensure_list()?;
-        let contacts = self.compute_forces();
-        let (f, dt) = (self.free, self.scene.dt);
-        if !self.clock.forces_valid {
-            // First step: no F(t - dt); take F(t), which makes it an Euler step.
-            let b = &mut self.b;
-            b.fx_prev[..f].copy_from_slice(&b.fx[..f]);
-            b.fy_prev[..f].copy_from_slice(&b.fy[..f]);
-            if M::ROTATION {
-                b.torque_prev[..f].copy_from_slice(&b.torque[..f]);
-            }
-            for w in 0..2 {
-                self.clock.walls[w].a_prev = self.wall_acceleration(w, self.clock.walls[w].u);
-            }
-        }
+        let (dt, m, i) = (self.scene.dt, self.scene.mass, self.scene.inertia);
+        let first = !self.clock.forces_valid;
         let half_dt = dt * R::HALF;
-        let c_m = half_dt / self.scene.mass;
-        let b = &mut self.b;
-        let max_d2 = integrate::ab2_translate(
-            &mut b.x[..f],
-            &mut b.y[..f],
-            &mut b.vx[..f],
-            &mut b.vy[..f],
-            &b.fx[..f],
-            &b.fy[..f],
-            &b.fx_prev[..f],
-            &b.fy_prev[..f],
-            (R::from_f64(3.0) * c_m, c_m, half_dt, self.scene.width),
-        );
-        if M::ROTATION {
-            let c_i = half_dt / self.scene.inertia;
-            integrate::ab2_rotate(
-                &mut b.spin[..f],
-                &b.torque[..f],
-                &b.torque_prev[..f],
-                R::from_f64(3.0) * c_i,
-                c_i,
-            );
-        }
+        let three = R::from_f64(3.0);
+        // The first step has no F(t - dt): Euler.
+        let (c_new, c_old) = if first {
+            (dt, R::ZERO)
+        } else {
+            (three * half_dt, half_dt)
+        };
+        let scheme = AdamsBashforth2 {
+            c_new: c_new / m,
+            c_old: c_old / m,
+            ci_new: c_new / i,
+            ci_old: c_old / i,
+            half_dt,
+        };
+        let out = self.run_sweep(scheme, self.next_seam_offset());
         let mut wall_move = R::ZERO;
         for w in 0..2 {
             let a = self.wall_acceleration(w, self.clock.walls[w].u);
             let wall = &mut self.clock.walls[w];
-            let u_new = wall.u + half_dt * (R::from_f64(3.0) * a - wall.a_prev);
+            if first {
+                wall.a_prev = a;
+            }
+            let u_new = wall.u + half_dt * (three * a - wall.a_prev);
             let dx = half_dt * (wall.u + u_new);
             wall.x += dx;
             wall.u = u_new;
             wall.a_prev = a;
             wall_move = wall_move.max(dx.abs());
         }
-        self.swap_forces();
         self.clock.forces_valid = true;
-        self.finish_step(max_d2.sqrt().max(wall_move));
-        Ok(StepReport { contacts, rebuilt })
+        self.finish_step(out.max_d2.sqrt().max(wall_move));
+        Ok(StepReport {
+            contacts: out.touching,
+            rebuilt,
+        })
     }
 
-    /// Velocity Verlet with the predicted velocity (module [`integrate`]).
+    /// Velocity Verlet with the predicted velocity (module [`integrate`]): a drift pass, then
+    /// the fused pair loop with the velocity correction.
     fn step_vv(&mut self) -> Result<StepReport, StepError> {
         let mut rebuilt = false;
         if !self.clock.forces_valid {
             rebuilt |= self.ensure_list()?;
-            self.compute_forces();
+            self.run_sweep(StoreForce, self.clock.seam_offset);
             self.clock.forces_valid = true;
         }
-        self.swap_forces();
-        let (f, dt) = (self.free, self.scene.dt);
+        let (dt, m, inertia) = (self.scene.dt, self.scene.mass, self.scene.inertia);
         let half_dt = dt * R::HALF;
-        let m = self.scene.mass;
+        let n = self.n;
+        let rot = if M::ROTATION { n } else { 0 };
+        let wrap_le = LeesEdwards {
+            offset: self.next_seam_offset(),
+            ..self.le_images()
+        };
+        let periodic = self.periodic_x();
         let b = &mut self.b;
-        let max_d2 = integrate::vv_drift(
-            &mut b.x[..f],
-            &mut b.y[..f],
-            &mut b.vx[..f],
-            &mut b.vy[..f],
-            &b.fx_prev[..f],
-            &b.fy_prev[..f],
-            (dt, half_dt * dt / m, dt / m, self.scene.width),
-        );
-        if M::ROTATION {
-            integrate::vv_spin_predict(
-                &mut b.spin[..f],
-                &b.torque_prev[..f],
-                dt / self.scene.inertia,
-            );
-        }
+        let mut d = Discs {
+            pos: &mut b.pos[..n],
+            vel: &mut b.vel[..n],
+            force: &mut b.force[..n],
+            force_prev: &mut b.force_prev[..n],
+            spin: &mut b.spin[..rot],
+            torque: &mut b.torque[..rot],
+            torque_prev: &mut b.torque_prev[..rot],
+        };
+        let coefficients = (dt, dt / m, dt / inertia);
+        let max_d2 = match self.scene.boundary {
+            Boundary::Walls(_) => {
+                integrate::vv_drift::<R, _, M>(&mut d, self.free, coefficients, &periodic)
+            }
+            Boundary::LeesEdwards { .. } => {
+                integrate::vv_drift::<R, _, M>(&mut d, self.free, coefficients, &wrap_le)
+            }
+        };
         let mut a_old = [R::ZERO; 2];
         let mut wall_move = R::ZERO;
         for (w, a_old) in a_old.iter_mut().enumerate() {
@@ -610,55 +708,85 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         }
         self.finish_step(max_d2.sqrt().max(wall_move));
         rebuilt |= self.ensure_list()?;
-        let contacts = self.compute_forces();
-        let b = &mut self.b;
-        let c = half_dt / m;
-        integrate::vv_correct(&mut b.vx[..f], &b.fx[..f], &b.fx_prev[..f], c);
-        integrate::vv_correct(&mut b.vy[..f], &b.fy[..f], &b.fy_prev[..f], c);
-        if M::ROTATION {
-            let c = half_dt / self.scene.inertia;
-            integrate::vv_correct(&mut b.spin[..f], &b.torque[..f], &b.torque_prev[..f], c);
-        }
+        let scheme = VerletCorrect {
+            c: half_dt / m,
+            ci: half_dt / inertia,
+        };
+        let out = self.run_sweep(scheme, self.clock.seam_offset);
         for (w, a_old) in a_old.iter().enumerate() {
             let a_new = self.wall_acceleration(w, self.clock.walls[w].u);
             self.clock.walls[w].u += half_dt * (a_new - *a_old);
         }
         self.place_walls();
-        Ok(StepReport { contacts, rebuilt })
+        Ok(StepReport {
+            contacts: out.touching,
+            rebuilt,
+        })
     }
 
-    /// The end of every step's drift: walls placed, the seam advanced (discs crossing it
-    /// wrapped with the image's shift and velocity), the skin bookkeeping and the clock.
+    /// The end of every step's drift: walls placed, the seam advanced, the skin bookkeeping and
+    /// the clock.
     fn finish_step(&mut self, max_move: R) {
-        self.place_walls();
         if let Boundary::LeesEdwards { speed } = self.scene.boundary {
-            let (lx, ly) = (self.scene.width, self.scene.height);
-            let du = R::TWO * speed;
-            let step = du * self.scene.dt;
-            self.clock.seam_offset = wrap(self.clock.seam_offset + step, lx);
-            self.clock.seam_drift += step.abs();
-            let (off, half) = (self.clock.seam_offset, ly * R::HALF);
-            let f = self.free;
-            let b = &mut self.b;
-            for ((x, y), vx) in b.x[..f]
-                .iter_mut()
-                .zip(b.y[..f].iter_mut())
-                .zip(b.vx[..f].iter_mut())
-            {
-                if *y >= half {
-                    *y -= ly;
-                    *x = wrap(*x - off, lx);
-                    *vx -= du;
-                } else if *y < -half {
-                    *y += ly;
-                    *x = wrap(*x + off, lx);
-                    *vx += du;
-                }
-            }
+            self.clock.seam_offset = self.next_seam_offset();
+            self.clock.seam_drift += (R::TWO * speed * self.scene.dt).abs();
         }
+        self.place_walls();
         self.clock.displacement += max_move;
         self.clock.time += self.scene.dt;
         self.clock.steps += 1;
+    }
+}
+
+/// Reorders the free discs (identity, position, velocity, previous force, spin, previous torque)
+/// so that new disc k is old disc `order[k]`, the order being in `cell_of` or, with `inverse`,
+/// in the partner list `list`. The force and torque accumulators (zero between steps) and the
+/// row starts of `list` serve as scratch.
+fn reorder<R: Real, M: Model>(
+    b: &mut Buffers<'_, R>,
+    inverse: bool,
+    list: usize,
+    n: usize,
+    free: usize,
+) {
+    let Buffers {
+        id,
+        pos,
+        vel,
+        force,
+        force_prev,
+        spin,
+        torque,
+        torque_prev,
+        cell_of,
+        partner,
+        row_start,
+        ..
+    } = b;
+    let order: &[u32] = if inverse {
+        &partner[list][..n]
+    } else {
+        &cell_of[..n]
+    };
+    let order = &order[..free];
+    gather(id, row_start[list], order);
+    gather(pos, force, order);
+    gather(vel, force, order);
+    gather(force_prev, force, order);
+    force[..free].fill([R::ZERO; 2]);
+    if M::ROTATION {
+        gather(spin, torque, order);
+        gather(torque_prev, torque, order);
+        torque[..free].fill(R::ZERO);
+    }
+}
+
+/// Writes the inverse of the order in `cell_of` (new k = old order[k]) into partner list `list`:
+/// inverse[old] = new.
+fn invert_order<R>(b: &mut Buffers<'_, R>, list: usize, n: usize) {
+    let inverse = &mut b.partner[list];
+    for (k, &o) in b.cell_of[..n].iter().enumerate() {
+        inverse[o as usize] = k as u32;
     }
 }
 

@@ -32,7 +32,7 @@ pub struct StorageSize {
     pub indices: usize,
 }
 
-/// Per-particle real arrays of every model: x, y, vx, vy, fx, fy and the previous fx, fy.
+/// Per-particle reals of every model: position, velocity, force and previous force (2 each).
 const TRANSLATIONAL_ARRAYS: usize = 8;
 /// Per-particle real arrays of rotating models: spin, torque, previous torque.
 const ROTATIONAL_ARRAYS: usize = 3;
@@ -54,11 +54,22 @@ impl Capacity {
 
     /// The buffer sizes this capacity needs for model `M`.
     pub fn storage<M: Model>(&self) -> StorageSize {
+        // The neighbour-list rebuild uses a pair list as scratch of length n.
+        let neighbours = self.neighbours.max(1);
+        let this = Self {
+            neighbours,
+            ..*self
+        };
+        this.storage_exact::<M>()
+    }
+
+    fn storage_exact<M: Model>(&self) -> StorageSize {
         let n = self.particles;
         let rot = if M::ROTATION { 1 } else { 0 };
         let reals = n * (TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) + rot * 2 * self.pairs();
-        // cell of each particle, cell members, cell starts, two CSR row starts, two pair lists
-        let indices = 2 * n + (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
+        // identity, cell of each particle, cell members, cell starts, two CSR row starts, two
+        // pair lists
+        let indices = 3 * n + (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
         StorageSize { reals, indices }
     }
 }
@@ -83,7 +94,8 @@ pub enum CapacityError {
     },
     /// A particle has more neighbours within the cutoff than its neighbour-list row holds.
     Neighbours {
-        /// The particle whose row overflowed (storage index).
+        /// The particle whose row overflowed (its identity; wall discs count after the
+        /// particles).
         particle: usize,
         /// Entries per particle.
         capacity: usize,
@@ -126,21 +138,21 @@ impl core::fmt::Display for CapacityError {
     }
 }
 
-/// The simulation's arrays, carved from the caller's buffers.
+/// The simulation's arrays, carved from the caller's buffers. Vectors are stored as `[x, y]`
+/// pairs, one array per quantity: a disc's x and y are used together everywhere, and the pair
+/// keeps the hot loop's number of array pointers low (x86-64 has 16 registers) and lets both
+/// components be computed as one SSE2 operation.
 #[derive(Debug)]
 pub struct Buffers<'a, R> {
-    pub(crate) x: &'a mut [R],
-    pub(crate) y: &'a mut [R],
-    pub(crate) vx: &'a mut [R],
-    pub(crate) vy: &'a mut [R],
-    pub(crate) fx: &'a mut [R],
-    pub(crate) fy: &'a mut [R],
-    pub(crate) fx_prev: &'a mut [R],
-    pub(crate) fy_prev: &'a mut [R],
+    pub(crate) pos: &'a mut [[R; 2]],
+    pub(crate) vel: &'a mut [[R; 2]],
+    pub(crate) force: &'a mut [[R; 2]],
+    pub(crate) force_prev: &'a mut [[R; 2]],
     pub(crate) spin: &'a mut [R],
     pub(crate) torque: &'a mut [R],
     pub(crate) torque_prev: &'a mut [R],
     pub(crate) history: [&'a mut [R]; 2],
+    pub(crate) id: &'a mut [u32],
     pub(crate) cell_of: &'a mut [u32],
     pub(crate) cell_items: &'a mut [u32],
     pub(crate) cell_start: &'a mut [u32],
@@ -154,6 +166,10 @@ fn take<'a, T>(rest: &mut &'a mut [T], n: usize) -> &'a mut [T] {
     let (head, tail) = all.split_at_mut(n);
     *rest = tail;
     head
+}
+
+fn take_pairs<'a, T>(rest: &mut &'a mut [T], n: usize) -> &'a mut [[T; 2]] {
+    take(rest, 2 * n).as_chunks_mut::<2>().0
 }
 
 impl<'a, R: Real> Buffers<'a, R> {
@@ -184,18 +200,15 @@ impl<'a, R: Real> Buffers<'a, R> {
         let r = &mut reals;
         let i = &mut indices;
         Ok(Self {
-            x: take(r, n),
-            y: take(r, n),
-            vx: take(r, n),
-            vy: take(r, n),
-            fx: take(r, n),
-            fy: take(r, n),
-            fx_prev: take(r, n),
-            fy_prev: take(r, n),
+            pos: take_pairs(r, n),
+            vel: take_pairs(r, n),
+            force: take_pairs(r, n),
+            force_prev: take_pairs(r, n),
             spin: take(r, nr),
             torque: take(r, nr),
             torque_prev: take(r, nr),
             history: [take(r, np), take(r, np)],
+            id: take(i, n),
             cell_of: take(i, n),
             cell_items: take(i, n),
             cell_start: take(i, cap.cells + 1),
