@@ -6,7 +6,8 @@
 # `cargo run --release -p granshear -- bench --steps STEPS`, and prints both rates in
 # particle-steps/s (5000 * steps / loop time) and their ratio for the `frictional ab2` line.
 #
-# Environment: LMP=<binary> picks the LAMMPS binary (default: lmp_serial, else lmp).
+# Environment: LMP=<binary> picks the LAMMPS binary (default: lmp_serial, else lmp; LMP=none
+# skips LAMMPS).
 # The machine is shared: the script prints the load and LAMMPS's "% CPU use" next to the wall
 # clock rate, and the CPU-time rate (wall rate / CPU share) as a second reading. Run it on an
 # idle machine for a number to record.
@@ -29,6 +30,8 @@ echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores
 lmp="${LMP:-}"
 if [ -z "$lmp" ]; then
     lmp="$(command -v lmp_serial || command -v lmp || true)"
+elif ! command -v "$lmp" >/dev/null 2>&1; then
+    lmp=""
 fi
 lammps_rate=""
 if [ -z "$lmp" ]; then
