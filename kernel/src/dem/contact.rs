@@ -153,8 +153,12 @@ pub fn contact<R: Real, M: Model>(
         f_t = if f_t > R::ZERO { limit } else { -limit };
         // Truncate the spring to the Coulomb limit; never lengthen it (that would store
         // energy the contact never received).
-        let cap = limit * law.inv_k_t;
-        u = u.max(-cap).min(cap);
+        if p.k_t > R::ZERO {
+            let cap = limit / p.k_t;
+            u = u.max(-cap).min(cap);
+        } else {
+            u = R::ZERO;
+        }
     }
     Some(ContactForce {
         fx: f_n * nx + f_t * tx,

@@ -74,13 +74,6 @@ impl<R: Real> ContactParams<R> {
                 NormalForce::Linear => -R::MAX,
                 NormalForce::Repulsive => R::ZERO,
             },
-            // A frictional law without a tangential spring cannot store history: k_t = 0 makes
-            // the truncated spring u_t = -F_t / k_t undefined, so the history is then unused.
-            inv_k_t: if self.k_t > R::ZERO {
-                R::ONE / self.k_t
-            } else {
-                R::ZERO
-            },
         })
     }
 }
@@ -91,7 +84,6 @@ impl<R: Real> ContactParams<R> {
 pub struct ContactLaw<R> {
     params: ContactParams<R>,
     pub(crate) force_floor: R,
-    pub(crate) inv_k_t: R,
 }
 
 impl<R: Real> ContactLaw<R> {
