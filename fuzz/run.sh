@@ -4,6 +4,9 @@
 #   fuzz/run.sh [SECONDS]            fuzz; new inputs go to a scratch corpus, not the committed one
 #   FUZZ_MERGE=1 fuzz/run.sh [SECS]  afterwards merge the inputs that add coverage into
 #                                    fuzz/corpus/contact_law/ (to commit them)
+#   FUZZ_SEED=S FUZZ_RUNS=N fuzz/run.sh [SECS]
+#                                    a reproducible run: libFuzzer's seed S, at most N inputs
+#                                    (CI uses this, so that a pass here is a pass there)
 #
 # The committed corpus fuzz/corpus/contact_law/ seeds the run (read-only). A violated invariant
 # or a panic stops the run with a non-zero exit, the crashing input saved under
@@ -36,9 +39,12 @@ mkdir -p "$scratch" "$here/artifacts/contact_law"
 log="$here/target/fuzz-contact_law.log"
 
 echo "fuzzing contact_law for ${seconds} s (seed corpus: $(ls corpus/contact_law | wc -l) files)"
+extra=()
+if [ -n "${FUZZ_SEED:-}" ]; then extra+=("-seed=$FUZZ_SEED"); fi
+if [ -n "${FUZZ_RUNS:-}" ]; then extra+=("-runs=$FUZZ_RUNS"); fi
 set +e
 cargo +nightly fuzz run contact_law "$scratch" corpus/contact_law -- \
-    -max_total_time="$seconds" -max_len=256 -print_final_stats=1 >"$log" 2>&1
+    -max_total_time="$seconds" -max_len=256 -print_final_stats=1 "${extra[@]}" >"$log" 2>&1
 status=$?
 set -e
 grep -E '^INFO: seed corpus|^#[0-9]+ +(INITED|DONE)|^Done |^stat::|panicked|violated|SUMMARY|Test unit' \

@@ -29,7 +29,7 @@
 //!   `mu * |F_n|` and the checker compares with the same rounded product, so no tolerance is
 //!   needed (relative to the real-number product the bound holds within half an ulp); sliding
 //!   means equality, the spring truncated to the limit, |k_t u_t| <= |F_t| (to 3 E), and never
-//!   lengthened beyond the trial stretch |u_old| + |v_t| dt;
+//!   lengthened beyond the trial stretch (|u_old| + |v| dt, |v| >= |v_t|);
 //! - F = F_n n + F_t t with n = d/|d| and t = n turned by +90 degrees, orthonormal: the force's
 //!   projections on the checker's own unit vectors equal F_n and F_t to 6 E (|F_n| + |F_t|) (the
 //!   kernel's n is within about 2 E of unit length, the checker's too); torque = -(sigma/2) F_t
@@ -762,14 +762,15 @@ fn check_force<R: Real, M: Model>(
                     (k_t * u).abs(),
                     f_t.abs()
                 );
+                // |v_t| <= |dv| + (sigma/2) |spin sum| whatever the normal (the kernel's normal
+                // for a subnormal |d| is not the checker's).
                 let (half_d, spin) = (0.5 * x(p.diameter), x(kin.spin_sum));
-                let v_t = x(kin.dvx) * tx + x(kin.dvy) * ty - half_d * spin;
                 let big_v = x(kin.dvx).hypot(x(kin.dvy)) + (half_d * spin).abs();
-                let reach = x(u_t).abs() + v_t.abs() * x(dt);
+                let reach = x(u_t).abs() + big_v * x(dt);
                 let tol = 2.0 * e * reach + 4.0 * e * big_v * x(dt) + 4.0 * den;
                 ensure!(
                     le(u.abs(), reach + tol),
-                    "sliding lengthened the spring: |u_t| = {:e} > |u_old| + |v_t| dt = {reach:e}",
+                    "sliding lengthened the spring: |u_t| = {:e} > |u_old| + |v| dt = {reach:e}",
                     u.abs()
                 );
             } else {
