@@ -801,12 +801,21 @@ fn sticking_dashpot<R: Real>(
     ensure!(
         le(
             rate,
-            (4.0 * e * scale + 4.0 * den * (1.0 + big_v + eta_t)) * big_v
+            (4.0 * e * scale
+                + 4.0 * den * (1.0 + big_v + eta_t)
+                + 2.0 * den * c.u_t.to_f64().abs())
+                * big_v
         ),
         "the tangential dashpot adds energy: (F_t + w_s k_t u_t) v_t = {rate:e} > 0 \
          (F_t = {f_t:e}, w_s k_t u_t = {k_t_u:e}, v_t = {v_t:e})"
     );
-    let tol = 4.0 * e * scale + 4.0 * e * eta_t * big_v + 4.0 * den * (1.0 + big_v + eta_t);
+    // The kernel forms (w_s k_t) u: a subnormal w_s k_t is off by up to D absolutely, so the
+    // spring term by D |u_t|.
+    let u = c.u_t.to_f64().abs();
+    let tol = 4.0 * e * scale
+        + 4.0 * e * eta_t * big_v
+        + 4.0 * den * (1.0 + big_v + eta_t)
+        + 2.0 * den * u;
     let a = eta_t * v_t.abs();
     ensure!(
         le(0.5 * a - tol, dash.abs()) && le(dash.abs(), 1.5 * a + tol),
