@@ -39,7 +39,7 @@ const ROTATIONAL_ARRAYS: usize = 3;
 
 impl Capacity {
     /// A capacity of `particles` discs, `neighbours` list entries per disc and `cells` cells.
-    pub fn new(particles: usize, neighbours: usize, cells: usize) -> Self {
+    pub const fn new(particles: usize, neighbours: usize, cells: usize) -> Self {
         Self {
             particles,
             neighbours,
@@ -48,22 +48,28 @@ impl Capacity {
     }
 
     /// Neighbour-list entries in all (one list; the rebuild keeps two for the history hand-over).
-    pub fn pairs(&self) -> usize {
+    pub const fn pairs(&self) -> usize {
         self.particles.saturating_mul(self.neighbours)
     }
 
-    /// The buffer sizes this capacity needs for model `M`.
-    pub fn storage<M: Model>(&self) -> StorageSize {
+    /// The buffer sizes this capacity needs for model `M`. A `const fn`, so an embedded caller
+    /// can size static arrays with it.
+    pub const fn storage<M: Model>(&self) -> StorageSize {
         // The neighbour-list rebuild uses a pair list as scratch of length n.
-        let neighbours = self.neighbours.max(1);
+        let neighbours = if self.neighbours > 0 {
+            self.neighbours
+        } else {
+            1
+        };
         let this = Self {
+            particles: self.particles,
             neighbours,
-            ..*self
+            cells: self.cells,
         };
         this.storage_exact::<M>()
     }
 
-    fn storage_exact<M: Model>(&self) -> StorageSize {
+    const fn storage_exact<M: Model>(&self) -> StorageSize {
         let n = self.particles;
         let rot = if M::ROTATION { 1 } else { 0 };
         let reals = n * (TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) + rot * 2 * self.pairs();
