@@ -35,6 +35,7 @@ use super::model::Model;
 use crate::Real;
 
 /// The per-disc arrays of the step (spin, torque, torque_prev empty for non-rotating models).
+#[derive(Debug)]
 pub(crate) struct Discs<'s, R> {
     pub pos: &'s mut [[R; 2]],
     pub vel: &'s mut [[R; 2]],

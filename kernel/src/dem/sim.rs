@@ -181,18 +181,18 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     fn reset_state(&mut self) {
         let n = self.n;
         for a in [
-            &mut self.b.pos,
-            &mut self.b.vel,
-            &mut self.b.force,
-            &mut self.b.force_prev,
+            &mut self.b.discs.pos,
+            &mut self.b.discs.vel,
+            &mut self.b.discs.force,
+            &mut self.b.discs.force_prev,
         ] {
             a[..n].fill([R::ZERO; 2]);
         }
         if M::ROTATION {
             for a in [
-                &mut self.b.spin,
-                &mut self.b.torque,
-                &mut self.b.torque_prev,
+                &mut self.b.discs.spin,
+                &mut self.b.discs.torque,
+                &mut self.b.discs.torque_prev,
             ] {
                 a[..n].fill(R::ZERO);
             }
@@ -219,9 +219,13 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let f = self.free;
         ParticleView {
             id: &self.b.id[..f],
-            pos: &self.b.pos[..f],
-            vel: &self.b.vel[..f],
-            spin: if M::ROTATION { &self.b.spin[..f] } else { &[] },
+            pos: &self.b.discs.pos[..f],
+            vel: &self.b.discs.vel[..f],
+            spin: if M::ROTATION {
+                &self.b.discs.spin[..f]
+            } else {
+                &[]
+            },
         }
     }
 
@@ -234,10 +238,10 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             return;
         };
         let lx = self.scene.width;
-        self.b.pos[i] = [pos.0 - lx * (pos.0 / lx).floor(), pos.1];
-        self.b.vel[i] = [vel.0, vel.1];
+        self.b.discs.pos[i] = [pos.0 - lx * (pos.0 / lx).floor(), pos.1];
+        self.b.discs.vel[i] = [vel.0, vel.1];
         if M::ROTATION {
-            self.b.spin[i] = spin;
+            self.b.discs.spin[i] = spin;
         }
         self.clock.list_valid = false;
         self.clock.forces_valid = false;
@@ -280,7 +284,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 let x = rng.uniform::<R>() * lx;
                 let y = y_lo + rng.uniform::<R>() * (y_hi - y_lo);
                 let clear = (0..i).all(|j| {
-                    let [xj, yj] = self.b.pos[j];
+                    let [xj, yj] = self.b.discs.pos[j];
                     let (dx, dy) = (x - xj, y - yj);
                     let (dx, dy, _) = match self.scene.boundary {
                         Boundary::Walls(_) => images.image(dx, dy, R::ZERO),
@@ -289,7 +293,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                     dx * dx + dy * dy >= d2
                 });
                 if clear {
-                    self.b.pos[i] = [x, y];
+                    self.b.discs.pos[i] = [x, y];
                     placed = true;
                     break;
                 }
@@ -305,15 +309,15 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let f = self.free;
         for i in 0..f {
             let vx = scale * rng.normal::<R>();
-            self.b.vel[i] = [vx, scale * rng.normal::<R>()];
+            self.b.discs.vel[i] = [vx, scale * rng.normal::<R>()];
         }
         if f > 0 {
             let inv = R::ONE / R::from_u32(f as u32);
-            let [mx, my] = self.b.vel[..f]
+            let [mx, my] = self.b.discs.vel[..f]
                 .iter()
                 .fold([R::ZERO; 2], |[sx, sy], &[vx, vy]| [sx + vx, sy + vy]);
             let (mx, my) = (mx * inv, my * inv);
-            for v in self.b.vel[..f].iter_mut() {
+            for v in self.b.discs.vel[..f].iter_mut() {
                 *v = [v[0] - mx, v[1] - my];
             }
         }
@@ -366,8 +370,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             let first = self.free + w * nw;
             for k in 0..nw {
                 let i = first + k;
-                self.b.pos[i] = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
-                self.b.vel[i] = [wall.u, R::ZERO];
+                self.b.discs.pos[i] = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
+                self.b.discs.vel[i] = [wall.u, R::ZERO];
             }
         }
     }
@@ -400,7 +404,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let new = 1 - self.clock.list as usize;
         let b = &mut self.b;
         self.grid.bin(
-            &b.pos[..n],
+            &b.discs.pos[..n],
             &mut b.cell_of[..n],
             &mut b.cell_items[..n],
             b.cell_start,
@@ -425,7 +429,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         }
         let (new_start, old_start) = split_pair(&mut b.row_start, new);
         let (new_partner, old_partner) = split_pair(&mut b.partner, new);
-        let (pos, items, starts) = (&b.pos[..n], &b.cell_items[..n], &*b.cell_start);
+        let (pos, items, starts) = (&b.discs.pos[..n], &b.cell_items[..n], &*b.cell_start);
         let (grid, per_row) = (&self.grid, self.per_row);
         let built = match self.scene.boundary {
             Boundary::Walls(_) => Search {
@@ -497,7 +501,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         for i in 0..n {
             for q in start[i] as usize..start[i + 1] as usize {
                 let j = partner[q] as usize;
-                let ([xi, yi], [xj, yj]) = (self.b.pos[i], self.b.pos[j]);
+                let ([xi, yi], [xj, yj]) = (self.b.discs.pos[i], self.b.discs.pos[j]);
                 let (dx, dy) = (xi - xj, yi - yj);
                 let (dx, dy, _) = match self.scene.boundary {
                     Boundary::Walls(_) => periodic.image(dx, dy, R::ZERO),
@@ -523,7 +527,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let walls = matches!(self.scene.boundary, Boundary::Walls(_));
         let f = self.free;
         let b = &self.b;
-        for (i, (&[x, y], &[vx, vy])) in b.pos[..f].iter().zip(&b.vel[..f]).enumerate() {
+        for (i, (&[x, y], &[vx, vy])) in b.discs.pos[..f].iter().zip(&b.discs.vel[..f]).enumerate()
+        {
             let particle = b.id[i] as usize;
             if !(x.is_finite() && y.is_finite() && vx.is_finite() && vy.is_finite()) {
                 return Err(StepError::NonFinite { particle });
@@ -541,7 +546,6 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     fn run_sweep<U: Update<R>>(&mut self, update: U, wrap_offset: R) -> Sweep<R> {
         let n = self.n;
         let l = self.clock.list as usize;
-        let rot = if M::ROTATION { n } else { 0 };
         let pairs = self.b.row_start[l][n] as usize;
         let (periodic, le) = (self.periodic_x(), self.le_images());
         let b = &mut self.b;
@@ -554,15 +558,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 &mut []
             },
         };
-        let mut d = Discs {
-            pos: &mut b.pos[..n],
-            vel: &mut b.vel[..n],
-            force: &mut b.force[..n],
-            force_prev: &mut b.force_prev[..n],
-            spin: &mut b.spin[..rot],
-            torque: &mut b.torque[..rot],
-            torque_prev: &mut b.torque_prev[..rot],
-        };
+        let mut d = b.discs.cut(n, M::ROTATION);
         let (law, dt, free) = (&self.law, self.scene.dt, self.free);
         let out = match self.scene.boundary {
             Boundary::Walls(_) => {
@@ -579,12 +575,12 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let nw = self.wall_discs;
         for w in 0..2 {
             let discs = self.free + w * nw..self.free + (w + 1) * nw;
-            self.clock.walls[w].f_ex = self.b.force[discs.clone()]
+            self.clock.walls[w].f_ex = self.b.discs.force[discs.clone()]
                 .iter()
                 .fold(R::ZERO, |s, f| s + f[0]);
-            self.b.force[discs.clone()].fill([R::ZERO; 2]);
+            self.b.discs.force[discs.clone()].fill([R::ZERO; 2]);
             if M::ROTATION {
-                self.b.torque[discs].fill(R::ZERO);
+                self.b.discs.torque[discs].fill(R::ZERO);
             }
         }
         out
@@ -678,9 +674,9 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 law: &self.law,
                 images,
                 dt: self.scene.dt,
-                pos: &b.pos[..n],
-                vel: &b.vel[..n],
-                spin: &b.spin[..rot],
+                pos: &b.discs.pos[..n],
+                vel: &b.discs.vel[..n],
+                spin: &b.discs.spin[..rot],
                 start,
                 partner,
                 rows: row..end,
@@ -707,18 +703,9 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         exec: &E,
     ) -> R {
         let (n, l, f) = (self.n, self.clock.list as usize, self.free);
-        let fr = if M::ROTATION { f } else { 0 };
         let b = &mut self.b;
         let start = &b.row_start[l][..=n];
-        let mut rest = Discs {
-            pos: &mut b.pos[..f],
-            vel: &mut b.vel[..f],
-            force: &mut b.force[..f],
-            force_prev: &mut b.force_prev[..f],
-            spin: &mut b.spin[..fr],
-            torque: &mut b.torque[..fr],
-            torque_prev: &mut b.torque_prev[..fr],
-        };
+        let mut rest = b.discs.cut(f, M::ROTATION);
         let mut jobs = heapless::Vec::<DiscJob<'_, R, U, W, M>, MAX_JOBS>::new();
         let mut first = 0;
         for k in 1..=par.jobs {
@@ -844,22 +831,13 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let (dt, m, inertia) = (self.scene.dt, self.scene.mass, self.scene.inertia);
         let half_dt = dt * R::HALF;
         let n = self.n;
-        let rot = if M::ROTATION { n } else { 0 };
         let wrap_le = LeesEdwards {
             offset: self.next_seam_offset(),
             ..self.le_images()
         };
         let periodic = self.periodic_x();
         let b = &mut self.b;
-        let mut d = Discs {
-            pos: &mut b.pos[..n],
-            vel: &mut b.vel[..n],
-            force: &mut b.force[..n],
-            force_prev: &mut b.force_prev[..n],
-            spin: &mut b.spin[..rot],
-            torque: &mut b.torque[..rot],
-            torque_prev: &mut b.torque_prev[..rot],
-        };
+        let mut d = b.discs.cut(n, M::ROTATION);
         let coefficients = (dt, dt / m, dt / inertia);
         let max_d2 = match self.scene.boundary {
             Boundary::Walls(_) => {
@@ -964,6 +942,13 @@ fn reorder<R: Real, M: Model>(
 ) {
     let Buffers {
         id,
+        discs,
+        cell_of,
+        partner,
+        row_start,
+        ..
+    } = b;
+    let Discs {
         pos,
         vel,
         force,
@@ -971,11 +956,7 @@ fn reorder<R: Real, M: Model>(
         spin,
         torque,
         torque_prev,
-        cell_of,
-        partner,
-        row_start,
-        ..
-    } = b;
+    } = discs;
     let order: &[u32] = if inverse {
         &partner[list][..n]
     } else {

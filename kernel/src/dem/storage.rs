@@ -6,6 +6,7 @@
 //! uses two static arrays (a 64-disc scene). Models without rotation get zero-length spin,
 //! torque and history arrays.
 
+use super::integrate::Discs;
 use super::model::Model;
 use crate::Real;
 
@@ -150,13 +151,7 @@ impl core::fmt::Display for CapacityError {
 /// components be computed as one SSE2 operation.
 #[derive(Debug)]
 pub struct Buffers<'a, R> {
-    pub(crate) pos: &'a mut [[R; 2]],
-    pub(crate) vel: &'a mut [[R; 2]],
-    pub(crate) force: &'a mut [[R; 2]],
-    pub(crate) force_prev: &'a mut [[R; 2]],
-    pub(crate) spin: &'a mut [R],
-    pub(crate) torque: &'a mut [R],
-    pub(crate) torque_prev: &'a mut [R],
+    pub(crate) discs: Discs<'a, R>,
     pub(crate) history: [&'a mut [R]; 2],
     pub(crate) id: &'a mut [u32],
     pub(crate) cell_of: &'a mut [u32],
@@ -206,13 +201,15 @@ impl<'a, R: Real> Buffers<'a, R> {
         let r = &mut reals;
         let i = &mut indices;
         Ok(Self {
-            pos: take_pairs(r, n),
-            vel: take_pairs(r, n),
-            force: take_pairs(r, n),
-            force_prev: take_pairs(r, n),
-            spin: take(r, nr),
-            torque: take(r, nr),
-            torque_prev: take(r, nr),
+            discs: Discs {
+                pos: take_pairs(r, n),
+                vel: take_pairs(r, n),
+                force: take_pairs(r, n),
+                force_prev: take_pairs(r, n),
+                spin: take(r, nr),
+                torque: take(r, nr),
+                torque_prev: take(r, nr),
+            },
             history: [take(r, np), take(r, np)],
             id: take(i, n),
             cell_of: take(i, n),
