@@ -72,3 +72,13 @@ fn restitution_converges_at_second_order() {
         }
     }
 }
+
+#[test]
+#[ignore = "prints the table of docs/RESULTS.md; run with --ignored --nocapture"]
+fn print_restitution_error_table() {
+    for n in [12.5, 25.0, 50.0, 100.0, 200.0, 400.0] {
+        let a = worst_error(Integrator::AdamsBashforth2, n);
+        let v = worst_error(Integrator::VelocityVerlet, n);
+        println!("| t_c/{n} | {a:.2e} | {v:.2e} |");
+    }
+}
