@@ -25,3 +25,44 @@ impl Executor for Pool {
             .install(|| jobs.par_iter_mut().for_each(|job| job.run()));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Pool;
+    use granshear_kernel::dem::observe::state_hash;
+    use granshear_kernel::dem::{Capacity, Frictional, Parallel, Scene, Sim};
+    use granshear_kernel::rng::Rng;
+
+    /// The hash after 400 steps of a 600-disc shear cell, serial (`threads` = 0) or on a pool.
+    fn hash(threads: usize) -> u64 {
+        let mut scene = Scene::<f64>::thesis();
+        scene.particles = 600;
+        scene.width = 50.0;
+        scene.height = 50.0;
+        let cap = Capacity::new(scene.discs(), 16, 2500);
+        let size = cap.storage::<Frictional>();
+        let (mut r, mut i) = (vec![0.0; size.reals], vec![0; size.indices]);
+        let psize = Parallel::<f64>::storage(&cap);
+        let (mut pr, mut pi) = (vec![0.0; psize.reals], vec![0; psize.indices]);
+        let mut sim = Sim::<f64, Frictional>::new(&scene, &cap, &mut r, &mut i).unwrap();
+        sim.randomize(&mut Rng::new(8), 2.0).unwrap();
+        if threads == 0 {
+            sim.run(400).unwrap();
+        } else {
+            let pool = Pool::new(threads).unwrap();
+            let mut par = Parallel::new(&cap, &mut pr, &mut pi, 4 * threads).unwrap();
+            for _ in 0..400 {
+                sim.step_parallel(&mut par, &pool).unwrap();
+            }
+        }
+        state_hash(&sim)
+    }
+
+    #[test]
+    fn one_two_and_three_threads_give_the_serial_state_bit_for_bit() {
+        let serial = hash(0);
+        for threads in [1, 2, 3] {
+            assert_eq!(hash(threads), serial, "{threads} threads");
+        }
+    }
+}
