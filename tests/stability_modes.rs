@@ -5,7 +5,12 @@ use granshear_kernel::theory::stability::channel::{channel_modes, critical_heigh
 use granshear_kernel::theory::stability::dispersion::{
     growth, most_unstable, unstable_bands, Scan, ScanError,
 };
-use granshear_kernel::theory::stability::kelvin::{shearing_mode, KelvinError, KelvinSample};
+use granshear_kernel::theory::stability::expm::expm;
+use granshear_kernel::theory::stability::kelvin::{
+    real_form, shearing_mode, shearing_mode_magnus, shearing_mode_real, KelvinError, KelvinSample,
+    RealGenerator,
+};
+use granshear_kernel::theory::stability::magnus::magnus4_step;
 use granshear_kernel::theory::stability::{
     complex::mat_mul, BaseState, Coefficients, Cx, Mat4, Variant,
 };
@@ -229,4 +234,182 @@ fn kelvin_rejects_bad_times() {
         shearing_mode(&c, 0.1, 0.1, &[0.0, 1.0, 2.0], &mut out, &opts()),
         Err(KelvinError::Times)
     );
+}
+
+/// The scaled operator S L S^-1 of the Kelvin mode, built independently of the kernel's helper.
+fn scaled(c: &Coefficients<f64>, kx0: f64, ky0: f64, t: f64) -> Mat4<f64> {
+    let s = [
+        1.0 / c.nu0,
+        1.0 / c.theta0.sqrt(),
+        1.0 / c.theta0.sqrt(),
+        1.0 / c.theta0,
+    ];
+    let mut m = c.matrix(kx0, ky0 - c.a * kx0 * t);
+    for i in 0..4 {
+        for j in 0..4 {
+            m[i][j] = m[i][j].scale(s[i] / s[j]);
+        }
+    }
+    m
+}
+
+#[test]
+fn real_form_is_similar_to_the_complex_operator() {
+    // T A T^-1 = S L S^-1 with T = diag(1, i, i, 1): (T A T^-1)_pq = A_pq t_p / t_q.
+    let t = [Cx::ONE, Cx::imag(1.0), Cx::imag(1.0), Cx::ONE];
+    for (nu0, e, th) in [(0.12, 0.798, 1.0), (0.4, 0.5, 2.5)] {
+        let c = coeffs(nu0, e, th, Variant::Derived);
+        for (kx0, ky0, time) in [(0.3, -0.3, 60.0), (0.01, 0.2, 3.0), (0.0, 1.7, 0.0)] {
+            let a = real_form(&c, kx0, ky0, time);
+            let l = scaled(&c, kx0, ky0, time);
+            let g = RealGenerator::new(&c, kx0, ky0).at(time);
+            for p in 0..4 {
+                for q in 0..4 {
+                    let back = Cx::real(a[p][q]) * t[p] / t[q];
+                    // Multiplying by +-i only swaps parts: exact.
+                    assert_eq!(back, l[p][q], "({p},{q})");
+                    // The quadratic-in-k_y generator: a few roundings of the largest term.
+                    let size = l[p].iter().map(|z| z.abs()).fold(1.0, f64::max);
+                    assert!((g[p][q] - a[p][q]).abs() < 1e-14 * size, "({p},{q})");
+                }
+            }
+        }
+    }
+}
+
+/// Cells for the method comparisons: (k_x0, k_y0), from the long-wave corner to the stiffest
+/// cell of the default map (|k(t)| = 2.7 at a t = 8, diffusion rates ~ 30 a).
+const CELLS: [(f64, f64); 5] = [
+    (0.005, 0.01),
+    (0.05, 0.3),
+    (0.15, 0.0),
+    (0.3, -0.3),
+    (0.3, 0.3),
+];
+
+#[test]
+fn real_form_and_magnus_agree_with_the_complex_reference() {
+    let c = coeffs(0.12, 0.798, 1.0, Variant::Derived);
+    let times: Vec<f64> = [0.0, 1.0, 2.0, 4.0, 8.0].iter().map(|s| s / c.a).collect();
+    // atol far below every G here (G >= 1e-9): the comparison is relative throughout.
+    let tight = OdeOptions::new(1e-10, 1e-22);
+    let magnus_opts = OdeOptions::new(1e-9, 1e-22);
+    for (kx0, ky0) in CELLS {
+        let mut reference = [KelvinSample::default(); 5];
+        let mut real = [KelvinSample::default(); 5];
+        let mut magnus = [KelvinSample::default(); 5];
+        shearing_mode(&c, kx0, ky0, &times, &mut reference, &tight).unwrap();
+        shearing_mode_real(&c, kx0, ky0, &times, &mut real, &tight).unwrap();
+        shearing_mode_magnus(&c, kx0, ky0, &times, &mut magnus, &magnus_opts).unwrap();
+        for ((r, x), m) in reference.iter().zip(real.iter()).zip(magnus.iter()) {
+            let g = r.amplification;
+            // Two Dormand-Prince runs at rtol 1e-10 (steps chosen differently: the real form
+            // has 16 components, not 32 with 16 zeros): each global error ~1e-9 relative.
+            assert!(
+                (x.amplification - g).abs() < 2e-8 * g,
+                "real {kx0},{ky0} t={}: {} vs {g}",
+                r.t,
+                x.amplification
+            );
+            assert!((x.density - r.density).abs() < 2e-8 * g);
+            // Magnus^[4] at rtol 1e-9 (step-doubling estimate, measured ~30x pessimistic).
+            assert!(
+                (m.amplification - g).abs() < 2e-8 * g,
+                "magnus {kx0},{ky0} t={}: {} vs {g}",
+                r.t,
+                m.amplification
+            );
+            // Same frozen matrix (exactly similar), real vs complex Schur: rounding of |L| <= 30.
+            assert!(
+                (x.frozen - r.frozen).abs() < 1e-12,
+                "{} vs {}",
+                x.frozen,
+                r.frozen
+            );
+            // d ln G/dt = u^H L u: u to ~1e-8 (from Phi), |L| ~ 30.
+            assert!((x.growth - r.growth).abs() < 1e-6 * (1.0 + r.growth.abs()));
+            assert!((m.growth - r.growth).abs() < 1e-6 * (1.0 + r.growth.abs()));
+        }
+    }
+}
+
+#[test]
+fn magnus_is_fourth_order() {
+    // Fixed steps of Magnus^[4] over a t in [0, 2] on a non-stiff cell; error against the
+    // real-form Dormand-Prince reference at rtol 1e-13. Local error O(h^5) => global O(h^4): halving h
+    // divides the error by 16 in the asymptotic range.
+    let c = coeffs(0.12, 0.798, 1.0, Variant::Derived);
+    let (kx0, ky0) = (0.1, 0.2);
+    let t_end = 2.0 / c.a;
+    let mut l = |t: f64| scaled(&c, kx0, ky0, t);
+    let mut errors = [0.0; 3];
+    for (e, n) in errors.iter_mut().zip([8u32, 16, 32]) {
+        let h = t_end / f64::from(n);
+        let mut phi = [[Cx::ZERO; 4]; 4];
+        for (d, row) in phi.iter_mut().enumerate() {
+            row[d] = Cx::ONE;
+        }
+        for k in 0..n {
+            phi = mat_mul(&magnus4_step(&mut l, f64::from(k) * h, h).unwrap(), &phi);
+        }
+        // The whole propagator against the reference (relative Frobenius distance).
+        *e = frob_distance_to_reference(&c, kx0, ky0, t_end, &phi);
+    }
+    for w in errors.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!((12.0..20.0).contains(&ratio), "{errors:?}");
+    }
+    // The reference's own error (~1e-12) is far below the finest Magnus error.
+    assert!(errors[2] < 1e-6 && errors[2] > 1e-10, "{errors:?}");
+}
+
+/// |Phi - Phi_ref|_F / |Phi_ref|_F with Phi_ref from the real form at rtol 1e-13, mapped back to
+/// the complex variables (Phi_pq = A_pq t_p / t_q).
+fn frob_distance_to_reference(
+    c: &Coefficients<f64>,
+    kx0: f64,
+    ky0: f64,
+    t_end: f64,
+    phi: &Mat4<f64>,
+) -> f64 {
+    use granshear_kernel::solve::ode::integrate;
+    let g = RealGenerator::new(c, kx0, ky0);
+    let mut y0 = [0.0; 16];
+    for d in 0..4 {
+        y0[5 * d] = 1.0;
+    }
+    let mut rhs = |t: f64, y: &[f64; 16]| {
+        let a = g.at(t);
+        let mut o = [0.0; 16];
+        for i in 0..4 {
+            for j in 0..4 {
+                o[4 * i + j] = (0..4).map(|k| a[i][k] * y[4 * k + j]).sum();
+            }
+        }
+        o
+    };
+    let (y, _) = integrate(&mut rhs, 0.0, y0, t_end, &OdeOptions::new(1e-13, 1e-20)).unwrap();
+    let t = [Cx::ONE, Cx::imag(1.0), Cx::imag(1.0), Cx::ONE];
+    let (mut num, mut den) = (0.0, 0.0);
+    for p in 0..4 {
+        for q in 0..4 {
+            let r = Cx::real(y[4 * p + q]) * t[p] / t[q];
+            num += (phi[p][q] - r).norm_sqr();
+            den += r.norm_sqr();
+        }
+    }
+    (num / den).sqrt()
+}
+
+#[test]
+fn expm_of_a_frozen_operator_matches_the_integrated_propagator() {
+    // k_x0 = 0: L is constant and Phi(t) = exp(t L) exactly; the Pade exponential against the
+    // Dormand-Prince reference at rtol 1e-12 (global error ~1e-11).
+    let c = coeffs(0.4, 0.6, 1.0, Variant::Derived);
+    let (ky, t) = (0.8, 7.0);
+    let l = scaled(&c, 0.0, ky, 0.0);
+    let (e, s) = expm(&l.map(|r| r.map(|z| z.scale(t)))).unwrap();
+    assert!(s >= 1);
+    let d = frob_distance_to_reference(&c, 0.0, ky, t, &e);
+    assert!(d < 1e-10, "{d}");
 }

@@ -17,7 +17,9 @@ use granshear_kernel::theory::stability::channel::{channel_modes, critical_heigh
 use granshear_kernel::theory::stability::dispersion::{
     growth, most_unstable, spectrum, unstable_bands, Bands, Scan,
 };
-use granshear_kernel::theory::stability::kelvin::{shearing_mode, KelvinSample};
+use granshear_kernel::theory::stability::kelvin::{
+    shearing_mode, shearing_mode_real, KelvinSample,
+};
 use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -229,8 +231,22 @@ pub struct KelvinArgs {
     /// digits; see docs/PERFORMANCE.md).
     #[arg(long, default_value_t = 1e-6)]
     pub rtol: f64,
+    /// Propagator form: `real` (16 real unknowns, the derived L only; the printed L falls back
+    /// to `complex`) or `complex` (the 32-unknown reference). Same integrator and tolerances.
+    #[arg(long, value_enum, default_value_t = KelvinMethod::Real)]
+    pub method: KelvinMethod,
     #[command(flatten)]
     pub common: Common,
+}
+
+/// How `stability kelvin` integrates the propagator (docs/stability.md, sec. 6).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum KelvinMethod {
+    /// The real form T^-1 L T, T = diag(1, i, i, 1): a quarter of the flops.
+    #[default]
+    Real,
+    /// The complex propagator (reference).
+    Complex,
 }
 
 /// `stability channel`.
@@ -325,25 +341,50 @@ fn threads(c: &Common) -> usize {
     }
 }
 
-/// `out[i] = f(i)` for i in 0..n on `threads` threads, contiguous chunks: bit-identical for any
-/// thread count, since each value is computed on its own.
+/// Cells handed to a thread at a time by [`par_map`].
+const BLOCK: usize = 64;
+
+/// `out[i] = f(i)` for i in 0..n on `threads` threads. The threads take blocks of `BLOCK`
+/// consecutive indices from a shared counter until none are left, so a thread that drew cheap
+/// cells takes more of them (the Kelvin cells' cost varies ~10x across the map; contiguous
+/// halves left one core idle for a third of the run). Bit-identical for any thread count, since
+/// each value is computed on its own and stored at its index.
 fn par_map<T, F>(n: usize, threads: usize, f: F) -> Vec<T>
 where
     T: Send + Default + Clone,
     F: Fn(usize) -> T + Sync,
 {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let next = AtomicUsize::new(0);
     let mut out = vec![T::default(); n];
-    let chunk = n.div_ceil(threads.max(1)).max(1);
-    std::thread::scope(|s| {
-        for (c, part) in out.chunks_mut(chunk).enumerate() {
-            let f = &f;
-            s.spawn(move || {
-                for (k, o) in part.iter_mut().enumerate() {
-                    *o = f(c * chunk + k);
-                }
-            });
-        }
+    let parts: Vec<Vec<(usize, Vec<T>)>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads.max(1))
+            .map(|_| {
+                let (f, next) = (&f, &next);
+                s.spawn(move || {
+                    let mut mine = Vec::new();
+                    loop {
+                        let start = next.fetch_add(BLOCK, Ordering::Relaxed);
+                        if start >= n {
+                            break;
+                        }
+                        let end = (start + BLOCK).min(n);
+                        mine.push((start, (start..end).map(f).collect()));
+                    }
+                    mine
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_default())
+            .collect()
     });
+    for (start, vals) in parts.into_iter().flatten() {
+        for (o, v) in out[start..].iter_mut().zip(vals) {
+            *o = v;
+        }
+    }
     out
 }
 
@@ -814,16 +855,21 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
         let kx0 = centre(0.0, a.kx_max, a.nx, i);
         let ky0 = centre(-a.ky_max, a.ky_max, a.ny, j);
         let mut out = vec![KelvinSample::default(); nt];
-        match shearing_mode(&c, kx0, ky0, &times, &mut out, &opts) {
+        let run = match a.method {
+            KelvinMethod::Real => shearing_mode_real,
+            KelvinMethod::Complex => shearing_mode,
+        };
+        match run(&c, kx0, ky0, &times, &mut out, &opts) {
             Ok(_) => Some(out),
             Err(_) => None,
         }
     });
     println!(
-        "kelvin: {} x {} modes x {nt} strains in {:.3} s on {n_thr} threads",
+        "kelvin: {} x {} modes x {nt} strains in {:.3} s on {n_thr} threads ({:?} propagator)",
         a.nx,
         a.ny,
-        t0.elapsed().as_secs_f64()
+        t0.elapsed().as_secs_f64(),
+        a.method
     );
     let failed = cells.iter().filter(|c| c.is_none()).count();
     if failed > 0 {
@@ -1139,6 +1185,7 @@ mod tests {
                 ny: 4,
                 strains: vec![0.0, 1.0],
                 rtol: 1e-6,
+                method: KelvinMethod::Real,
                 common: common.clone(),
             }),
             StabilityCommand::Channel(ChannelArgs {

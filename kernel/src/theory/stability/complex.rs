@@ -168,6 +168,100 @@ pub fn mat_mul<R: Real>(a: &Mat4<R>, b: &Mat4<R>) -> Mat4<R> {
     out
 }
 
+/// The 4x4 identity.
+#[inline]
+pub fn identity<R: Real>() -> Mat4<R> {
+    let mut m = [[Cx::ZERO; 4]; 4];
+    for (d, row) in m.iter_mut().enumerate() {
+        row[d] = Cx::ONE;
+    }
+    m
+}
+
+/// `a + s b` for real `s`.
+#[inline]
+pub fn mat_axpy<R: Real>(a: &Mat4<R>, s: R, b: &Mat4<R>) -> Mat4<R> {
+    let mut out = *a;
+    for (orow, brow) in out.iter_mut().zip(b.iter()) {
+        for (o, z) in orow.iter_mut().zip(brow.iter()) {
+            *o += z.scale(s);
+        }
+    }
+    out
+}
+
+/// `s a` for real `s`.
+#[inline]
+pub fn mat_scale<R: Real>(a: &Mat4<R>, s: R) -> Mat4<R> {
+    let mut out = *a;
+    for z in out.iter_mut().flatten() {
+        *z = z.scale(s);
+    }
+    out
+}
+
+/// The commutator `[a, b] = a b - b a`.
+#[inline]
+pub fn commutator<R: Real>(a: &Mat4<R>, b: &Mat4<R>) -> Mat4<R> {
+    mat_axpy(&mat_mul(a, b), -R::ONE, &mat_mul(b, a))
+}
+
+/// The 1-norm `max_j sum_i |a_ij|` (largest column sum).
+#[inline]
+pub fn norm1<R: Real>(a: &Mat4<R>) -> R {
+    let mut best = R::ZERO;
+    for j in 0..4 {
+        let mut s = R::ZERO;
+        for row in a.iter() {
+            s += row[j].abs();
+        }
+        // `max` ignores a NaN operand; keep it visible instead.
+        if !(s <= best) {
+            best = s;
+        }
+    }
+    best
+}
+
+/// The Frobenius norm `(sum |a_ij|^2)^(1/2)`.
+#[inline]
+pub fn norm_frobenius<R: Real>(a: &Mat4<R>) -> R {
+    let mut s = R::ZERO;
+    for z in a.iter().flatten() {
+        s += z.norm_sqr();
+    }
+    s.sqrt()
+}
+
+/// The conjugate transpose `a^H`.
+#[inline]
+pub fn adjoint<R: Real>(a: &Mat4<R>) -> Mat4<R> {
+    let mut out = [[Cx::ZERO; 4]; 4];
+    for (r, row) in a.iter().enumerate() {
+        for (c, z) in row.iter().enumerate() {
+            out[c][r] = z.conj();
+        }
+    }
+    out
+}
+
+/// A real 4x4 matrix, row-major.
+pub type RMat4<R> = [[R; 4]; 4];
+
+/// `a * b` for real 4x4 matrices.
+#[inline]
+pub fn rmat_mul<R: Real>(a: &RMat4<R>, b: &RMat4<R>) -> RMat4<R> {
+    let mut out = [[R::ZERO; 4]; 4];
+    for (orow, arow) in out.iter_mut().zip(a.iter()) {
+        for (aik, brow) in arow.iter().zip(b.iter()) {
+            for (o, bkj) in orow.iter_mut().zip(brow.iter()) {
+                *o += *aik * *bkj;
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -180,7 +180,11 @@ pub fn eigenvalues<R: Real>(m: &Mat4<R>) -> Result<Spectrum<R>, EigenError> {
     if !vals.iter().all(|v| v.is_finite()) {
         return Err(EigenError::NotConverged);
     }
-    let cp = char_poly(m);
+    finish(vals, char_poly(m))
+}
+
+/// Guarded Newton polish on the characteristic polynomial `cp`, residuals, sorting.
+fn finish<R: Real>(mut vals: [Cx<R>; 4], cp: [Cx<R>; 4]) -> Result<Spectrum<R>, EigenError> {
     let mut polished = 0u8;
     let snapshot = vals;
     for (i, v) in vals.iter_mut().enumerate() {
@@ -214,6 +218,49 @@ pub fn eigenvalues<R: Real>(m: &Mat4<R>) -> Result<Spectrum<R>, EigenError> {
         residual,
         polished,
     })
+}
+
+/// The eigenvalues of a *real* 4x4 matrix, as [`eigenvalues`] computes them but with the real
+/// Schur decomposition (Francis double-shift QR on real arithmetic: ~3x cheaper than the complex
+/// one). Same balancing, Faddeev-LeVerrier polynomial (real coefficients), guarded Newton polish
+/// and residual as [`eigenvalues`]; complex eigenvalues come in conjugate pairs.
+pub fn eigenvalues_real<R: Real>(m: &[[R; 4]; 4]) -> Result<Spectrum<R>, EigenError> {
+    if !m.iter().all(|row| row.iter().all(|z| z.is_finite())) {
+        return Err(EigenError::NonFinite);
+    }
+    let cm: Mat4<R> = m.map(|row| row.map(Cx::real));
+    let b = balance(&cm);
+    let na = Matrix4::from_fn(|i, j| b[i][j].re.to_f64());
+    let schur =
+        Schur::try_new(na, f64::EPSILON, MAX_QR_ITERATIONS).ok_or(EigenError::NotConverged)?;
+    let ev = schur.complex_eigenvalues();
+    let mut vals = [Cx::<R>::ZERO; 4];
+    for (v, z) in vals.iter_mut().zip(ev.iter()) {
+        *v = Cx::new(R::from_f64(z.re), R::from_f64(z.im));
+    }
+    if !vals.iter().all(|v| v.is_finite()) {
+        return Err(EigenError::NotConverged);
+    }
+    finish(vals, char_poly_real(m))
+}
+
+/// [`char_poly`] for a real matrix (real Faddeev-LeVerrier), as complex coefficients.
+fn char_poly_real<R: Real>(m: &[[R; 4]; 4]) -> [Cx<R>; 4] {
+    let mut c = [Cx::ZERO; 4];
+    let mut mk = *m;
+    let tr = |a: &[[R; 4]; 4]| a[0][0] + a[1][1] + a[2][2] + a[3][3];
+    let mut coef = -tr(&mk);
+    c[3] = Cx::real(coef);
+    for k in 2..=4u32 {
+        let mut shifted = mk;
+        for (d, row) in shifted.iter_mut().enumerate() {
+            row[d] += coef;
+        }
+        mk = super::complex::rmat_mul(m, &shifted);
+        coef = -tr(&mk) / R::from_u32(k);
+        c[(4 - k) as usize] = Cx::real(coef);
+    }
+    c
 }
 
 /// Insertion sort by real part, largest first; ties by imaginary part, largest first.

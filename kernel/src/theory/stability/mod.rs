@@ -17,7 +17,9 @@ pub mod channel;
 pub mod complex;
 pub mod dispersion;
 pub mod eigen;
+pub mod expm;
 pub mod kelvin;
+pub mod magnus;
 pub mod operator;
 
 pub use complex::{Cx, Mat4, Vec4};
