@@ -14,11 +14,12 @@ use crate::output::lines;
 use clap::{Args, Subcommand, ValueEnum};
 use granshear_kernel::solve::ode::OdeOptions;
 use granshear_kernel::theory::stability::channel::{channel_modes, critical_height};
+use granshear_kernel::theory::stability::complex::{rmat_mul, RMat4};
 use granshear_kernel::theory::stability::dispersion::{
     growth, most_unstable, spectrum, unstable_bands, Bands, Scan,
 };
 use granshear_kernel::theory::stability::kelvin::{
-    shearing_mode, shearing_mode_real, KelvinSample,
+    real_propagator, sample_real, shearing_mode, shearing_mode_real, KelvinSample,
 };
 use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
 use std::path::{Path, PathBuf};
@@ -231,9 +232,11 @@ pub struct KelvinArgs {
     /// digits; see docs/PERFORMANCE.md).
     #[arg(long, default_value_t = 1e-6)]
     pub rtol: f64,
-    /// Propagator form: `real` (16 real unknowns, the derived L only; the printed L falls back
-    /// to `complex`) or `complex` (the 32-unknown reference). Same integrator and tolerances.
-    #[arg(long, value_enum, default_value_t = KelvinMethod::Real)]
+    /// Propagator: `segments` (real form, segments shared along each k_x0 column), `real` (real
+    /// form, each cell on its own) or `complex` (the 32-unknown reference). The real forms need
+    /// the derived L; with the printed L they fall back to `complex`. Same integrator and
+    /// tolerances throughout.
+    #[arg(long, value_enum, default_value_t = KelvinMethod::Segments)]
     pub method: KelvinMethod,
     #[command(flatten)]
     pub common: Common,
@@ -242,8 +245,11 @@ pub struct KelvinArgs {
 /// How `stability kelvin` integrates the propagator (docs/stability.md, sec. 6).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
 pub enum KelvinMethod {
-    /// The real form T^-1 L T, T = diag(1, i, i, 1): a quarter of the flops.
+    /// The real form, with the segment propagators shared by the cells of each k_x0 column
+    /// (ordered products by a sliding window).
     #[default]
+    Segments,
+    /// The real form T^-1 L T, T = diag(1, i, i, 1), integrated cell by cell.
     Real,
     /// The complex propagator (reference).
     Complex,
@@ -850,20 +856,43 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
     let n_thr = threads(&a.common);
     let nt = times.len();
     let t0 = Instant::now();
-    let cells = par_map(a.nx * a.ny, n_thr, |idx| {
+    let per_cell = |idx: usize| {
         let (i, j) = (idx % a.nx, idx / a.nx);
         let kx0 = centre(0.0, a.kx_max, a.nx, i);
         let ky0 = centre(-a.ky_max, a.ky_max, a.ny, j);
         let mut out = vec![KelvinSample::default(); nt];
         let run = match a.method {
-            KelvinMethod::Real => shearing_mode_real,
+            KelvinMethod::Real | KelvinMethod::Segments => shearing_mode_real,
             KelvinMethod::Complex => shearing_mode,
         };
         match run(&c, kx0, ky0, &times, &mut out, &opts) {
             Ok(_) => Some(out),
             Err(_) => None,
         }
-    });
+    };
+    let cells = if a.method == KelvinMethod::Segments && !c.printed_advection {
+        let ky0s: Vec<f64> = (0..a.ny)
+            .map(|j| centre(-a.ky_max, a.ky_max, a.ny, j))
+            .collect();
+        let columns = par_map(a.nx, n_thr, |i| {
+            let kx0 = centre(0.0, a.kx_max, a.nx, i);
+            kelvin_column(&c, kx0, &ky0s, &times, &opts)
+        });
+        let mut cells = vec![None; a.nx * a.ny];
+        for (i, col) in columns.into_iter().enumerate() {
+            for j in 0..a.ny {
+                let idx = i + a.nx * j;
+                cells[idx] = match &col {
+                    Some(col) => Some(col[j].clone()),
+                    // A failed segment: this column cell by cell (each failure reported there).
+                    None => per_cell(idx),
+                };
+            }
+        }
+        cells
+    } else {
+        par_map(a.nx * a.ny, n_thr, per_cell)
+    };
     println!(
         "kelvin: {} x {} modes x {nt} strains in {:.3} s on {n_thr} threads ({:?} propagator)",
         a.nx,
@@ -983,6 +1012,94 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// The Kelvin samples of one k_x0 column, `out[j][k]` for `k_y0 = ky0s[j]` at `times[k]`, from
+/// shared segment propagators (docs/stability.md, sec. 6).
+///
+/// L depends on t only through `k_y(t) = k_y0 - a k_x0 t`, so the propagator of cell j up to
+/// t_k is the ordered product of the propagators of the segments between consecutive points of
+/// the sorted set `{k_y0_j - a k_x0 t_k}` that lie between `k_y0_j` and `k_y0_j - a k_x0 t_k`.
+/// Each segment is integrated once ([`real_propagator`], same options as a whole cell; first
+/// trial step the whole segment). For each sample time the windows of segments slide
+/// monotonically as k_y0 falls, and their products are kept by a two-stack window: suffix
+/// products of the front part, one running product of the back part; about 3 products per
+/// window, each product exact up to rounding (no inverses). `None` if k_x0 a = 0 or a segment
+/// fails (the caller then integrates the column cell by cell).
+fn kelvin_column(
+    c: &Coefficients<f64>,
+    kx0: f64,
+    ky0s: &[f64],
+    times: &[f64],
+    opts: &OdeOptions<f64>,
+) -> Option<Vec<Vec<KelvinSample<f64>>>> {
+    let rate = c.a * kx0;
+    if !(rate > 0.0 && rate.is_finite()) {
+        return None;
+    }
+    let kappa = |j: usize, k: usize| ky0s[j] - rate * times[k];
+    let mut points: Vec<f64> = Vec::with_capacity(ky0s.len() * times.len() + ky0s.len());
+    for (j, &ky0) in ky0s.iter().enumerate() {
+        points.push(ky0);
+        for k in 0..times.len() {
+            points.push(kappa(j, k));
+        }
+    }
+    // Descending k_y = increasing time along every mode.
+    points.sort_by(|x, y| y.total_cmp(x));
+    points.dedup();
+    let index = |v: f64| points.binary_search_by(|p| v.total_cmp(p)).ok();
+    let mut segments: Vec<RMat4<f64>> = Vec::with_capacity(points.len().saturating_sub(1));
+    for w in points.windows(2) {
+        let duration = (w[0] - w[1]) / rate;
+        let mut o = *opts;
+        o.h_init = duration;
+        segments.push(real_propagator(c, kx0, w[0], duration, &o).ok()?.0);
+    }
+    let identity = {
+        let mut m = [[0.0; 4]; 4];
+        for (d, row) in m.iter_mut().enumerate() {
+            row[d] = 1.0;
+        }
+        m
+    };
+    let mut out = vec![vec![KelvinSample::default(); times.len()]; ky0s.len()];
+    // Cells by decreasing k_y0: their windows move to later segments.
+    let mut order: Vec<usize> = (0..ky0s.len()).collect();
+    order.sort_by(|&x, &y| ky0s[y].total_cmp(&ky0s[x]));
+    for k in 0..times.len() {
+        let (mut lo, mut mid, mut hi) = (0usize, 0usize, 0usize);
+        let mut front: Vec<RMat4<f64>> = vec![identity; segments.len()];
+        let mut back = identity;
+        for &j in &order {
+            let (new_lo, new_hi) = (index(ky0s[j])?, index(kappa(j, k))?);
+            if new_lo < lo || new_hi < hi || new_hi < new_lo {
+                return None;
+            }
+            while hi < new_hi {
+                back = rmat_mul(&segments[hi], &back);
+                hi += 1;
+            }
+            lo = new_lo;
+            if lo >= mid {
+                // Rebuild the front as suffix products over [lo, hi); the back is empty.
+                mid = hi;
+                let mut acc = identity;
+                for m in (lo..hi).rev() {
+                    acc = rmat_mul(&acc, &segments[m]);
+                    front[m] = acc;
+                }
+                back = identity;
+            }
+            let phi = if lo < mid {
+                rmat_mul(&back, &front[lo])
+            } else {
+                back
+            };
+            out[j][k] = sample_real(c, kx0, ky0s[j], times[k], &phi).ok()?;
+        }
+    }
+    Some(out)
+}
+
 fn channel(a: &ChannelArgs) -> Result<(), String> {
     check_grid("e", a.e_min, a.e_max, a.points)?;
     if !(a.delta > 0.0 && a.delta.is_finite()) {
@@ -1093,6 +1210,40 @@ mod tests {
     use super::*;
 
     #[test]
+    fn kelvin_columns_match_cell_by_cell_integration() {
+        let b = BaseState::new(0.12, 0.798, 1.0).unwrap();
+        let c = Coefficients::new(&b, Variant::Derived);
+        let times: Vec<f64> = [0.0, 1.0, 2.0, 4.0, 8.0].iter().map(|s| s / b.a).collect();
+        // atol far below every G (>= 1e-9 here): relative comparison throughout.
+        let opts = OdeOptions::new(1e-10, 1e-22);
+        let ky0s: Vec<f64> = (0..9).map(|j| centre(-0.3, 0.3, 9, j)).collect();
+        for kx0 in [0.005, 0.1, 0.3] {
+            let col = kelvin_column(&c, kx0, &ky0s, &times, &opts).unwrap();
+            for (j, &ky0) in ky0s.iter().enumerate() {
+                let mut one = vec![KelvinSample::default(); times.len()];
+                shearing_mode_real(&c, kx0, ky0, &times, &mut one, &opts).unwrap();
+                for (x, y) in col[j].iter().zip(one.iter()) {
+                    let g = y.amplification;
+                    // Both at rtol 1e-10: global errors ~1e-9 relative each.
+                    assert!(
+                        (x.amplification - g).abs() < 2e-8 * g,
+                        "{kx0}, {ky0}, t = {}: {} vs {g}",
+                        y.t,
+                        x.amplification
+                    );
+                    assert!((x.density - y.density).abs() < 2e-8 * g);
+                    assert!((x.growth - y.growth).abs() < 1e-6 * (1.0 + y.growth.abs()));
+                    // The same frozen matrix at the same time: identical arithmetic.
+                    assert_eq!(x.frozen, y.frozen);
+                    assert_eq!((x.t, x.ky), (y.t, y.ky));
+                }
+            }
+        }
+        // No shear along the column: the caller integrates cell by cell.
+        assert!(kelvin_column(&c, 0.0, &ky0s, &times, &opts).is_none());
+    }
+
+    #[test]
     fn maps_are_bit_identical_for_any_thread_count() {
         let common = Common {
             theta0: 1.0,
@@ -1185,7 +1336,7 @@ mod tests {
                 ny: 4,
                 strains: vec![0.0, 1.0],
                 rtol: 1e-6,
-                method: KelvinMethod::Real,
+                method: KelvinMethod::Segments,
                 common: common.clone(),
             }),
             StabilityCommand::Channel(ChannelArgs {

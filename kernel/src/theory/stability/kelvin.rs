@@ -387,8 +387,10 @@ fn top_singular_real<R: Real>(phi: &RMat4<R>) -> (R, [R; 4]) {
     (g2.sqrt(), u)
 }
 
-/// The sample at time t from the real-form propagator `phi = Phi_A(t)`.
-fn sample_real<R: Real>(
+/// The sample at time t of the shearing mode `(k_x0, k_y0)` from its real-form propagator
+/// `phi = Phi_A(t)` (however obtained: [`shearing_mode_real`] or a product of
+/// [`real_propagator`] segments).
+pub fn sample_real<R: Real>(
     c: &Coefficients<R>,
     kx0: R,
     ky0: R,
@@ -450,6 +452,39 @@ pub fn shearing_mode_real<R: Real>(
         *o = sample_real(c, kx0, ky0, t, &square(ode.y()))?;
     }
     Ok(ode.report())
+}
+
+/// The real-form propagator `Phi_A` of the shearing mode that starts at `(k_x0, ky_start)`,
+/// over `duration >= 0` (from `Phi_A = I`), by the Dormand-Prince 5(4) of [`crate::solve::ode`].
+///
+/// Because L depends on time only through `k_y(t)`, the propagator of the mode `(k_x0, k_y0)`
+/// from t1 to t2 is `real_propagator(c, k_x0, k_y0 - a k_x0 t1, t2 - t1)`: segments can be
+/// shared between modes of one k_x0 and multiplied (later segments on the left).
+/// Only for the derived L (see [`real_form`]).
+pub fn real_propagator<R: Real>(
+    c: &Coefficients<R>,
+    kx0: R,
+    ky_start: R,
+    duration: R,
+    opts: &OdeOptions<R>,
+) -> Result<(RMat4<R>, OdeReport<R>), KelvinError<R>> {
+    if !(kx0.is_finite() && ky_start.is_finite() && duration.is_finite() && duration >= R::ZERO) {
+        return Err(KelvinError::Times);
+    }
+    let mut y0 = [R::ZERO; 16];
+    for d in 0..4 {
+        if let Some(v) = y0.get_mut(5 * d) {
+            *v = R::ONE;
+        }
+    }
+    let mut ode = Dopri5::new(R::ZERO, y0, *opts).map_err(KelvinError::Ode)?;
+    let gen = RealGenerator::new(c, kx0, ky_start);
+    let mut rhs = |t: R, y: &[R; 16]| flat(&rmat_mul(&gen.at(t), &square(y)));
+    if duration > R::ZERO {
+        ode.advance_to(&mut rhs, duration)
+            .map_err(KelvinError::Ode)?;
+    }
+    Ok((square(ode.y()), ode.report()))
 }
 
 /// `A(t) = P0 + k_y(t) P1 + k_y(t)^2 P2` with `k_y(t) = k_y0 - a k_x0 t`: every entry of L is
