@@ -347,14 +347,15 @@ fn threads(c: &Common) -> usize {
     }
 }
 
-/// Cells handed to a thread at a time by [`par_map`].
+/// Most indices handed to a thread at a time by [`par_map`].
 const BLOCK: usize = 64;
 
-/// `out[i] = f(i)` for i in 0..n on `threads` threads. The threads take blocks of `BLOCK`
-/// consecutive indices from a shared counter until none are left, so a thread that drew cheap
-/// cells takes more of them (the Kelvin cells' cost varies ~10x across the map; contiguous
-/// halves left one core idle for a third of the run). Bit-identical for any thread count, since
-/// each value is computed on its own and stored at its index.
+/// `out[i] = f(i)` for i in 0..n on `threads` threads. The threads take blocks of consecutive
+/// indices (at most `BLOCK`, and at least 8 blocks per thread) from a shared counter until none
+/// are left, so a thread that drew cheap items takes more of them (the Kelvin cells' cost varies
+/// ~10x across the map; contiguous halves left one core idle for a third of the run).
+/// Bit-identical for any thread count, since each value is computed on its own and stored at
+/// its index.
 fn par_map<T, F>(n: usize, threads: usize, f: F) -> Vec<T>
 where
     T: Send + Default + Clone,
@@ -362,6 +363,7 @@ where
 {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let next = AtomicUsize::new(0);
+    let block = (n / (8 * threads.max(1))).clamp(1, BLOCK);
     let mut out = vec![T::default(); n];
     let parts: Vec<Vec<(usize, Vec<T>)>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..threads.max(1))
@@ -370,11 +372,11 @@ where
                 s.spawn(move || {
                     let mut mine = Vec::new();
                     loop {
-                        let start = next.fetch_add(BLOCK, Ordering::Relaxed);
+                        let start = next.fetch_add(block, Ordering::Relaxed);
                         if start >= n {
                             break;
                         }
-                        let end = (start + BLOCK).min(n);
+                        let end = (start + block).min(n);
                         mine.push((start, (start..end).map(f).collect()));
                     }
                     mine

@@ -89,26 +89,6 @@ fn trace<R: Real>(m: &Mat4<R>) -> Cx<R> {
     m[0][0] + m[1][1] + m[2][2] + m[3][3]
 }
 
-/// p(s) and p'(s) for the monic quartic with coefficients `c`, by Horner.
-fn poly_eval<R: Real>(c: &[Cx<R>; 4], s: Cx<R>) -> (Cx<R>, Cx<R>, R) {
-    let mut p = Cx::ONE;
-    let mut dp = Cx::ZERO;
-    for k in (0..4).rev() {
-        dp = dp * s + p;
-        p = p * s + c[k];
-    }
-    let sa = s.abs();
-    let mut scale = R::ZERO;
-    let mut pow = R::ONE;
-    for ck in c.iter() {
-        scale += ck.abs() * pow;
-        pow *= sa;
-    }
-    // pow = |s|^4 now: the leading term's size.
-    scale += pow;
-    (p, dp, scale)
-}
-
 /// Exact power-of-two diagonal balancing of a 4x4 matrix (returns the balanced copy).
 fn balance<R: Real>(m: &Mat4<R>) -> Mat4<R> {
     let mut b = *m;
@@ -187,28 +167,40 @@ pub fn eigenvalues<R: Real>(m: &Mat4<R>) -> Result<Spectrum<R>, EigenError> {
 fn finish<R: Real>(mut vals: [Cx<R>; 4], cp: [Cx<R>; 4]) -> Result<Spectrum<R>, EigenError> {
     let mut polished = 0u8;
     let snapshot = vals;
+    // Comparisons on squared moduli (same order as the moduli; no hypot in the loop).
     for (i, v) in vals.iter_mut().enumerate() {
-        let (p, dp, _) = poly_eval(&cp, *v);
+        let (p, dp) = horner(&cp, *v);
         let step = p / dp;
         if !step.is_finite() {
             continue;
         }
-        let mut gap = R::MAX;
+        let mut gap2 = R::MAX;
         for (j, o) in snapshot.iter().enumerate() {
             if j != i {
-                gap = gap.min((*o - snapshot[i]).abs());
+                gap2 = gap2.min((*o - snapshot[i]).norm_sqr());
             }
         }
         let cand = *v - step;
-        let (pc, _, _) = poly_eval(&cp, cand);
-        if step.abs() < gap * R::HALF && pc.abs() < p.abs() {
+        let (pc, _) = horner(&cp, cand);
+        // |step| < gap / 2 and |p(cand)| < |p(v)|.
+        if step.norm_sqr() * R::from_f64(4.0) < gap2 && pc.norm_sqr() < p.norm_sqr() {
             *v = cand;
             polished += 1;
         }
     }
+    let c_abs = cp.map(|c| c.abs());
     let mut residual = R::ZERO;
     for v in vals.iter() {
-        let (p, _, scale) = poly_eval(&cp, *v);
+        let (p, _) = horner(&cp, *v);
+        let sa = v.abs();
+        let mut scale = R::ZERO;
+        let mut pow = R::ONE;
+        for ck in c_abs.iter() {
+            scale += *ck * pow;
+            pow *= sa;
+        }
+        // pow = |s|^4 now: the leading term's size.
+        scale += pow;
         residual = residual.max(p.abs() / scale);
     }
     sort_desc(&mut vals);
@@ -220,6 +212,66 @@ fn finish<R: Real>(mut vals: [Cx<R>; 4], cp: [Cx<R>; 4]) -> Result<Spectrum<R>, 
     })
 }
 
+/// p(s) and p'(s) for the monic quartic with coefficients `c`, by Horner.
+fn horner<R: Real>(c: &[Cx<R>; 4], s: Cx<R>) -> (Cx<R>, Cx<R>) {
+    let mut p = Cx::ONE;
+    let mut dp = Cx::ZERO;
+    for k in (0..4).rev() {
+        dp = dp * s + p;
+        p = p * s + c[k];
+    }
+    (p, dp)
+}
+
+/// [`balance`] for a real matrix (plain absolute values).
+fn balance_real<R: Real>(m: &[[R; 4]; 4]) -> [[R; 4]; 4] {
+    let mut b = *m;
+    let two = R::TWO;
+    for _sweep in 0..16 {
+        let mut changed = false;
+        for i in 0..4 {
+            let mut col = R::ZERO;
+            let mut row = R::ZERO;
+            for (j, bj) in b.iter().enumerate() {
+                if j != i {
+                    col += bj[i].abs();
+                    row += b[i][j].abs();
+                }
+            }
+            if !(col > R::ZERO && row > R::ZERO) {
+                continue;
+            }
+            let mut f = R::ONE;
+            let sum = col + row;
+            let (mut c, mut r) = (col, row);
+            while c < r / two {
+                c *= two;
+                r /= two;
+                f *= two;
+            }
+            while c > r * two {
+                c /= two;
+                r *= two;
+                f /= two;
+            }
+            if c + r < R::from_f64(0.95) * sum {
+                changed = true;
+                let inv = R::ONE / f;
+                for z in b[i].iter_mut() {
+                    *z *= inv;
+                }
+                for bj in b.iter_mut() {
+                    bj[i] *= f;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    b
+}
+
 /// The eigenvalues of a *real* 4x4 matrix, as [`eigenvalues`] computes them but with the real
 /// Schur decomposition (Francis double-shift QR on real arithmetic: ~3x cheaper than the complex
 /// one). Same balancing, Faddeev-LeVerrier polynomial (real coefficients), guarded Newton polish
@@ -228,9 +280,8 @@ pub fn eigenvalues_real<R: Real>(m: &[[R; 4]; 4]) -> Result<Spectrum<R>, EigenEr
     if !m.iter().all(|row| row.iter().all(|z| z.is_finite())) {
         return Err(EigenError::NonFinite);
     }
-    let cm: Mat4<R> = m.map(|row| row.map(Cx::real));
-    let b = balance(&cm);
-    let na = Matrix4::from_fn(|i, j| b[i][j].re.to_f64());
+    let b = balance_real(m);
+    let na = Matrix4::from_fn(|i, j| b[i][j].to_f64());
     let schur =
         Schur::try_new(na, f64::EPSILON, MAX_QR_ITERATIONS).ok_or(EigenError::NotConverged)?;
     let ev = schur.complex_eigenvalues();
