@@ -256,10 +256,12 @@ pub(crate) fn solve4<R: Real>(q: &Mat4<R>, p: &Mat4<R>) -> Result<Mat4<R>, ExpmE
         let d = a[r][r];
         let (head, tail) = x.split_at_mut(r + 1);
         if let Some(xr) = head.last_mut() {
-            for (k, xk) in tail.iter().enumerate() {
-                let f = a[r][r + 1 + k];
+            let upper = a
+                .get(r)
+                .map_or(&[][..], |row| row.get(r + 1..).unwrap_or(&[]));
+            for (xk, f) in tail.iter().zip(upper.iter()) {
                 for (z, w) in xr.iter_mut().zip(xk.iter()) {
-                    *z -= f * *w;
+                    *z -= *f * *w;
                 }
             }
             for z in xr.iter_mut() {

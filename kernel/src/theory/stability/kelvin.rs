@@ -19,13 +19,16 @@
 //! the step also respects the explicit stability limit ~ 3.3 / |lambda_max| automatically, since
 //! an unstable step fails the error test).
 //!
-//! Fast path ([`shearing_mode_real`], used by the host): the derived L couples the scalar
+//! Fast path ([`shearing_mode_real`]): the derived L couples the scalar
 //! fields (nu', theta') to the velocity through purely imaginary entries and is real otherwise,
 //! so `A = T^-1 L~ T`, `T = diag(1, i, i, 1)`, is a *real* matrix ([`real_form`]), with
 //! `A(t) = P0 + k_y(t) P1 + k_y(t)^2 P2` ([`RealGenerator`]). The same Dormand-Prince integrates
 //! `Phi_A` (16 reals, one real 4x4 product per evaluation: a quarter of the flops), T being
 //! unitary the singular values are those of `Phi~`, and the frozen spectrum is that of A (real
-//! Schur). [`shearing_mode_magnus`] integrates the complex propagator with the fourth-order
+//! Schur). Since L depends on t only through k_y(t), the propagator of any mode of one k_x0
+//! between two times is a [`real_propagator`] segment; the host's maps share these segments
+//! between the cells of a k_x0 column and multiply them (`docs/stability.md`, sec. 6), calling
+//! [`sample_real`] on the products. [`shearing_mode_magnus`] integrates the complex propagator with the fourth-order
 //! Magnus method of [`super::magnus`] instead (an independent check; not faster here, see
 //! `docs/stability.md`).
 //!

@@ -7,7 +7,10 @@
 //! - [`dispersion`]: k_x = 0 normal modes over k_y: the most unstable k_y, the growth rate, the
 //!   unstable bands.
 //! - [`kelvin`]: shearing (Kelvin) modes k = (k_x0, k_y0 - a k_x0 t), integrated in time:
-//!   amplification and instantaneous growth.
+//!   amplification and instantaneous growth; the real form `T^-1 L T` and segment propagators.
+//! - [`expm`]: the exponential of a 4x4 complex matrix (scaling and squaring, Pade).
+//! - [`magnus`]: the fourth-order Magnus integrator with step doubling (an independent check of
+//!   the Kelvin propagator).
 //! - [`channel`]: a channel of height Delta admits k_n = 2 n pi / Delta only; the critical height
 //!   below which uniform shear is linearly stable.
 //!
