@@ -18,6 +18,8 @@ pub struct Cli {
 pub enum Command {
     /// Measure particle-steps per second on the thesis scene (single thread).
     Bench(bench::BenchArgs),
+    /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
+    Steady(crate::steady::SteadyArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -25,5 +27,6 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
         None => Err("no default job yet".into()),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
     }
 }
