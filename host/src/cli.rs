@@ -20,6 +20,9 @@ pub enum Command {
     Bench(bench::BenchArgs),
     /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
     Steady(crate::steady::SteadyArgs),
+    /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
+    /// channel heights.
+    Stability(crate::stability::StabilityArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -28,5 +31,6 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         None => Err("no default job yet".into()),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Stability(args)) => crate::stability::run(args),
     }
 }

@@ -3,6 +3,7 @@
 mod bench;
 mod cli;
 mod output;
+mod stability;
 mod steady;
 
 use clap::Parser;

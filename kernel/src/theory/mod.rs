@@ -6,8 +6,11 @@
 //! - [`steady`]: steady plane Couette flow (ch. 6): the ODE (6.16) with derived F and G, solved
 //!   by the quadrature (6.17)-(6.20) and by shooting, the mean constraint (6.21), existence.
 //! - [`fit`]: least-squares fit of (p, tau), optionally e, to a measured steady profile.
+//! - [`stability`]: linear stability of uniform shear (ch. 7): the operator L(k), its
+//!   eigenvalues, k_x = 0 dispersion and bands, shearing (Kelvin) modes, finite channels.
 
 pub mod coeffs;
 pub mod fit;
+pub mod stability;
 pub mod steady;
 pub mod uniform;
