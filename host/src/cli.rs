@@ -16,6 +16,11 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Run a scene file: progress on the terminal, results (scene.toml, energy.csv,
+    /// profiles.csv, dump.lammpstrj, plots) in a folder.
+    Run(crate::run::RunArgs),
+    /// Redraw the plots of a run (also while it is still running) from its files.
+    Plot(crate::plot::PlotArgs),
     /// Measure particle-steps per second on the thesis scene (single thread).
     Bench(bench::BenchArgs),
     /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
@@ -28,7 +33,13 @@ pub enum Command {
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
-        None => Err("no default job yet".into()),
+        None => crate::run::run_default()
+            .map(|_| ())
+            .map_err(|e| format!("{e:#}")),
+        Some(Command::Run(args)) => crate::run::run(&args)
+            .map(|_| ())
+            .map_err(|e| format!("{e:#}")),
+        Some(Command::Plot(args)) => crate::plot::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Stability(args)) => crate::stability::run(args),

@@ -3,6 +3,9 @@
 mod bench;
 mod cli;
 mod output;
+mod plot;
+mod run;
+mod scene;
 mod stability;
 mod steady;
 

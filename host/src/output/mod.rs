@@ -5,8 +5,14 @@
 //! - [`lines`]: x-y plots (lines and points) as SVG (the `plotters` crate).
 //! - [`heatmap`]: colour maps of a scalar on a regular grid as SVG (diverging around zero, or
 //!   sequential), with a colour bar.
+//! - [`dump`]: particle dumps in LAMMPS text format (OVITO, ParaView), written and read back.
+//! - [`spacetime`]: space-time maps f(y, t) of binned profiles (thesis figs. 4.5-4.10).
+//! - [`snapshot`]: pictures of the discs of a dump frame (thesis fig. 4.2).
 
 pub mod dir;
+pub mod dump;
 pub mod heatmap;
 pub mod lines;
+pub mod snapshot;
+pub mod spacetime;
 pub mod table;

@@ -1,0 +1,96 @@
+//! Space-time maps of a binned profile: a field f(y, t) drawn with time along x and the slab
+//! position y along y (thesis figs. 4.5-4.10), on the shared [`heatmap`](super::heatmap) helper.
+//!
+//! The input is the long table of profiles.csv: one row per (interval, slab), the intervals in
+//! time order and the slabs in y order within each. Intervals are assumed equally long (the run
+//! writes them so); the map's time cells are centred on the rows' t.
+
+use anyhow::{bail, Result};
+use std::path::Path;
+
+use super::heatmap::{self, ColourMap, Heatmap};
+
+/// A field on the (t, y) grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grid {
+    /// Interval times (one per column).
+    pub t: Vec<f64>,
+    /// Slab centres (one per row).
+    pub y: Vec<f64>,
+    /// Values, `values[j * t.len() + i]` at (t_i, y_j).
+    pub values: Vec<f64>,
+}
+
+/// Rearranges the long columns (t, y, value) of profiles.csv into a grid.
+pub fn grid(t: &[f64], y: &[f64], v: &[f64]) -> Result<Grid> {
+    let n = t.len();
+    if y.len() != n || v.len() != n || n == 0 {
+        bail!("space-time map: columns of unequal or zero length");
+    }
+    let slabs = t.iter().take_while(|&&ti| ti == t[0]).count();
+    if !n.is_multiple_of(slabs) {
+        bail!("space-time map: {n} rows are not a whole number of {slabs}-slab intervals");
+    }
+    let nt = n / slabs;
+    let mut values = vec![0.0; n];
+    for i in 0..nt {
+        for j in 0..slabs {
+            values[j * nt + i] = v[i * slabs + j];
+        }
+    }
+    Ok(Grid {
+        t: (0..nt).map(|i| t[i * slabs]).collect(),
+        y: y[..slabs].to_vec(),
+        values,
+    })
+}
+
+/// Draws the grid as an SVG map; `diverging` puts white at zero (signed fields).
+pub fn write_svg(path: &Path, g: &Grid, title: &str, z_label: &str, diverging: bool) -> Result<()> {
+    let (nt, ny) = (g.t.len(), g.y.len());
+    let half = |v: &[f64]| {
+        if v.len() > 1 {
+            0.5 * (v[1] - v[0])
+        } else {
+            0.5
+        }
+    };
+    let (ht, hy) = (half(&g.t), half(&g.y));
+    heatmap::write_svg(
+        path,
+        &Heatmap {
+            title,
+            x_label: "t",
+            y_label: "y",
+            z_label,
+            x_range: (g.t[0] - ht, g.t[nt - 1] + ht),
+            y_range: (g.y[0] - hy, g.y[ny - 1] + hy),
+            nx: nt,
+            ny,
+            values: &g.values,
+            colours: if diverging {
+                ColourMap::Diverging
+            } else {
+                ColourMap::Sequential
+            },
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_table_to_grid() {
+        // two intervals of three slabs
+        let t = [1.0, 1.0, 1.0, 3.0, 3.0, 3.0];
+        let y = [-1.0, 0.0, 1.0, -1.0, 0.0, 1.0];
+        let v = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let g = grid(&t, &y, &v).unwrap();
+        assert_eq!(g.t, vec![1.0, 3.0]);
+        assert_eq!(g.y, vec![-1.0, 0.0, 1.0]);
+        assert_eq!(g.values, vec![1.0, 4.0, 2.0, 5.0, 3.0, 6.0]);
+        assert!(grid(&t[..5], &y[..5], &v[..5]).is_err());
+    }
+}

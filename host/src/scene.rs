@@ -1,0 +1,982 @@
+//! Scene files: TOML in, a checked [`Resolved`] scene out, and the resolved scene written back
+//! as TOML with every default filled in and the derived restitution and contact times.
+//!
+//! Reading has two stages. [`parse`] deserialises the file into [`SceneFile`] (every key
+//! optional, unknown keys refused; each value keeps its position in the file, so later errors
+//! can name the line). [`SceneFile::resolve`] fills in the defaults (the thesis's values, SPEC
+//! sec. 1-3), derives eta_n from a target restitution `e` and dt from a fraction of the contact
+//! time, and checks everything that can be checked before a run starts: signs and ranges,
+//! whether the discs can be placed, whether dt resolves the contact, whether the capacity holds
+//! the densest packing, and finally the kernel's own [`Scene::validate`] and [`Sim::new`]. Every
+//! error names the file, the key, its line (or "default") and what would be valid.
+//!
+//! The format (every key, its default and range) is documented in the README, section "Scene
+//! files".
+
+use std::ops::Range;
+use std::path::Path;
+
+use anyhow::{anyhow, bail, Context, Result};
+use granshear_kernel::collision::normal::NormalContact;
+use granshear_kernel::dem::error::{InitError, SetupError};
+use granshear_kernel::dem::params::ParamError;
+use granshear_kernel::dem::{
+    Boundary, Capacity, CapacityError, ContactParams, Frictional, Integrator, Model, NormalForce,
+    Scene, Sim, Smooth, WallParams,
+};
+use granshear_kernel::Real;
+use serde::{Deserialize, Serialize};
+use toml::Spanned;
+
+/// The default scene (thesis-shear), embedded so that `granshear` with no arguments runs from
+/// any directory.
+pub const THESIS_SHEAR: &str = include_str!("../../scenes/thesis-shear.toml");
+
+/// Random sequential addition of discs jams at an area fraction of about 0.547 (Feder 1980);
+/// above this the kernel's placement would give up or take very long.
+pub const MAX_PLACEABLE_AREA_FRACTION: f64 = 0.5;
+
+type S<T> = Option<Spanned<T>>;
+
+/// A scene file as written: every key optional (defaults in [`SceneFile::resolve`]).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    name: S<String>,
+    model: S<String>,
+    integrator: S<String>,
+    seed: S<u64>,
+    #[serde(default)]
+    particles: ParticlesFile,
+    #[serde(default, rename = "box")]
+    box_: BoxFile,
+    #[serde(default)]
+    boundary: BoundaryFile,
+    #[serde(default)]
+    contact: ContactFile,
+    #[serde(default)]
+    time: TimeFile,
+    #[serde(default)]
+    output: OutputFile,
+    #[serde(default)]
+    capacity: CapacityFile,
+    /// Written by granshear into a run's scene.toml for the reader; ignored on input.
+    #[serde(default)]
+    #[allow(dead_code)]
+    derived: Option<toml::Table>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ParticlesFile {
+    count: S<usize>,
+    diameter: S<f64>,
+    mass: S<f64>,
+    inertia: S<f64>,
+    temperature: S<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BoxFile {
+    width: S<f64>,
+    height: S<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BoundaryFile {
+    kind: S<String>,
+    speed: S<f64>,
+    gamma: S<f64>,
+    mass_ratio: S<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ContactFile {
+    k_n: S<f64>,
+    eta_n: S<f64>,
+    e: S<f64>,
+    k_t: S<f64>,
+    eta_t: S<f64>,
+    mu: S<f64>,
+    normal_force: S<String>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TimeFile {
+    dt: S<f64>,
+    dt_over_tc: S<f64>,
+    duration: S<f64>,
+    steps: S<u64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct OutputFile {
+    energy_interval: S<f64>,
+    profile_interval: S<f64>,
+    profile_sample_interval: S<f64>,
+    slabs: S<usize>,
+    dump_interval: S<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CapacityFile {
+    neighbours: S<usize>,
+    cells: S<usize>,
+}
+
+/// The particle model, chosen once at the top of a run (the kernel's models are types).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelKind {
+    /// [`Frictional`]: rotation, tangential spring, Coulomb friction.
+    Frictional,
+    /// [`Smooth`]: no rotation, no tangential force.
+    Smooth,
+}
+
+/// How long a run is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Length {
+    /// Simulated time units.
+    Time(f64),
+    /// Steps.
+    Steps(u64),
+}
+
+impl Length {
+    /// The number of steps at time step `dt`.
+    pub fn steps(&self, dt: f64) -> u64 {
+        match *self {
+            Length::Steps(n) => n,
+            Length::Time(t) => (t / dt).round().max(0.0) as u64,
+        }
+    }
+}
+
+/// Output intervals (simulated time).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outputs {
+    /// energy.csv row every this long.
+    pub energy_interval: f64,
+    /// profiles.csv block (averaged over the interval) every this long.
+    pub profile_interval: f64,
+    /// A snapshot enters the profile average every this long.
+    pub profile_sample_interval: f64,
+    /// Slabs of the profiles.
+    pub slabs: usize,
+    /// A dump frame every this long.
+    pub dump_interval: f64,
+}
+
+/// A checked scene: the kernel's [`Scene`] plus everything a run needs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Resolved {
+    /// Name (for folders and titles).
+    pub name: String,
+    /// The model.
+    pub model: ModelKind,
+    /// The kernel scene.
+    pub scene: Scene<f64>,
+    /// Seed of the kernel's generator.
+    pub seed: u64,
+    /// Initial temperature theta = <|c|^2>.
+    pub temperature: f64,
+    /// Run length.
+    pub length: Length,
+    /// Output intervals.
+    pub outputs: Outputs,
+    /// Storage capacity.
+    pub capacity: Capacity,
+}
+
+/// Where a key's value came from, for messages.
+struct Place<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Place<'_> {
+    fn line(&self, span: Range<usize>) -> usize {
+        1 + self.text[..span.start.min(self.text.len())]
+            .bytes()
+            .filter(|&b| b == b'\n')
+            .count()
+    }
+
+    /// "FILE: line L: KEY = VALUE: MESSAGE" (or "KEY (default VALUE)" if not in the file).
+    fn err<T: std::fmt::Display>(
+        &self,
+        key: &str,
+        v: &Option<Spanned<T>>,
+        default: &str,
+        msg: &str,
+    ) -> anyhow::Error {
+        match v {
+            Some(s) => anyhow!(
+                "{}: line {}: {key} = {}: {msg}",
+                self.file,
+                self.line(s.span()),
+                s.get_ref()
+            ),
+            None => anyhow!("{}: {key} (default {default}): {msg}", self.file),
+        }
+    }
+}
+
+fn val<T: Clone>(v: &Option<Spanned<T>>) -> Option<T> {
+    v.as_ref().map(|s| s.get_ref().clone())
+}
+
+/// Parses scene text (`file` names it in messages). Unknown keys and wrong types fail here,
+/// with toml's line, column and the keys that would be valid.
+pub fn parse(file: &str, text: &str) -> Result<SceneFile> {
+    toml::from_str(text).map_err(|e| anyhow!("{file}: {}", e.to_string().trim_end()))
+}
+
+/// Reads, parses and resolves the scene file at `path`.
+pub fn load(path: &Path) -> Result<Resolved> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read scene file {}", path.display()))?;
+    let name = path.display().to_string();
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "scene".into());
+    parse(&name, &text)?.resolve(&name, &text, &stem)
+}
+
+/// Parses and resolves scene text.
+pub fn from_text(file: &str, text: &str, default_name: &str) -> Result<Resolved> {
+    parse(file, text)?.resolve(file, text, default_name)
+}
+
+/// eta_n that gives restitution `e` (0 < e <= 1) for stiffness `k_n` and reduced mass `m_red`
+/// (underdamped linear spring-dashpot, (3.26) inverted): with L = -ln e,
+/// eta_n = 2 M L sqrt(k_n / M) / sqrt(pi^2 + L^2).
+///
+/// ```text
+/// e = exp(-pi a / b), a = eta_n / (2M), b = sqrt(k_n/M - a^2)
+/// => a / b = L / pi => a^2 = (k_n/M) L^2 / (pi^2 + L^2)
+/// ```
+///
+/// (The `collision` branch has the kernel's own inverse, `collision::normal::eta_n_for`; it does
+/// not build against the current kernel yet, so the host carries this closed form.)
+pub fn eta_n_for_e(e: f64, k_n: f64, m_red: f64) -> f64 {
+    let l = -Real::ln(e);
+    2.0 * m_red * l * Real::sqrt(k_n / m_red) / Real::sqrt(std::f64::consts::PI.sq() + l * l)
+}
+
+/// The largest number of non-overlapping discs of diameter `sigma` whose centres can lie
+/// within `cutoff` of a disc's centre: the discs then fit in a circle of radius
+/// cutoff + sigma/2 at most at the hexagonal packing fraction pi / sqrt(12), minus the disc
+/// itself. A bound, not exact (12 for the default cutoff 1.4).
+pub fn max_neighbours(cutoff: f64, sigma: f64) -> usize {
+    let r = cutoff + 0.5 * sigma;
+    let hex = std::f64::consts::PI / 12f64.sqrt();
+    ((r * r / (0.25 * sigma * sigma)) * hex).floor() as usize - 1
+}
+
+impl SceneFile {
+    /// Fills in the defaults, derives eta_n and dt, and checks the scene (see the module docs).
+    pub fn resolve(&self, file: &str, text: &str, default_name: &str) -> Result<Resolved> {
+        let at = Place { file, text };
+        let thesis = Scene::<f64>::thesis();
+        let tc = ContactParams::<f64>::thesis();
+
+        let name = val(&self.name).unwrap_or_else(|| default_name.to_string());
+        if name.is_empty() || name.contains(['/', '\\']) {
+            bail!(at.err(
+                "name",
+                &self.name,
+                "",
+                "must be a non-empty name without slashes"
+            ));
+        }
+        let model = match val(&self.model).as_deref() {
+            None | Some("frictional") => ModelKind::Frictional,
+            Some("smooth") => ModelKind::Smooth,
+            Some(_) => bail!(at.err(
+                "model",
+                &self.model,
+                "frictional",
+                "unknown model; valid: \"frictional\" (rotation and friction), \"smooth\" (no rotation, no tangential force)"
+            )),
+        };
+        let integrator = match val(&self.integrator).as_deref() {
+            None | Some("adams-bashforth-2") => Integrator::AdamsBashforth2,
+            Some("velocity-verlet") => Integrator::VelocityVerlet,
+            Some(_) => bail!(at.err(
+                "integrator",
+                &self.integrator,
+                "adams-bashforth-2",
+                "unknown integrator; valid: \"adams-bashforth-2\" (the thesis's), \"velocity-verlet\""
+            )),
+        };
+        let seed = val(&self.seed).unwrap_or(1);
+
+        // Numbers: finite, with a sign condition.
+        let positive = |key: &str, v: &S<f64>, default: f64| -> Result<f64> {
+            let x = val(v).unwrap_or(default);
+            if !(x.is_finite() && x > 0.0) {
+                bail!(at.err(key, v, &default.to_string(), "must be a finite number > 0"));
+            }
+            Ok(x)
+        };
+        let non_negative = |key: &str, v: &S<f64>, default: f64| -> Result<f64> {
+            let x = val(v).unwrap_or(default);
+            if !(x.is_finite() && x >= 0.0) {
+                bail!(at.err(key, v, &default.to_string(), "must be a finite number >= 0"));
+            }
+            Ok(x)
+        };
+
+        let p = &self.particles;
+        let count = val(&p.count).unwrap_or(thesis.particles);
+        if count == 0 || count > 10_000_000 {
+            bail!(at.err(
+                "particles.count",
+                &p.count,
+                "5000",
+                "must be between 1 and 10^7"
+            ));
+        }
+        let diameter = positive("particles.diameter", &p.diameter, 1.0)?;
+        let mass = positive("particles.mass", &p.mass, 1.0)?;
+        let inertia_default = mass * diameter * diameter / 8.0;
+        let inertia = positive("particles.inertia", &p.inertia, inertia_default)?;
+        let temperature = non_negative("particles.temperature", &p.temperature, 1.0)?;
+
+        let width = positive("box.width", &self.box_.width, thesis.width)?;
+        let height = positive("box.height", &self.box_.height, thesis.height)?;
+
+        let b = &self.boundary;
+        let speed = non_negative("boundary.speed", &b.speed, 1.0)?;
+        let boundary = match val(&b.kind).as_deref() {
+            None | Some("walls") => {
+                let w = WallParams::<f64>::thesis();
+                Boundary::Walls(WallParams {
+                    speed,
+                    gamma: non_negative("boundary.gamma", &b.gamma, w.gamma)?,
+                    mass_ratio: positive("boundary.mass_ratio", &b.mass_ratio, w.mass_ratio)?,
+                })
+            }
+            Some("lees-edwards") => {
+                for (key, v) in [("boundary.gamma", &b.gamma), ("boundary.mass_ratio", &b.mass_ratio)] {
+                    if v.is_some() {
+                        bail!(at.err(key, v, "", "only walls have this; remove it or use kind = \"walls\""));
+                    }
+                }
+                Boundary::LeesEdwards { speed }
+            }
+            Some(_) => bail!(at.err(
+                "boundary.kind",
+                &b.kind,
+                "walls",
+                "unknown boundary; valid: \"walls\" (bumpy walls, thesis sec. 4.2), \"lees-edwards\" (sliding periodic images, sec. 9.2)"
+            )),
+        };
+
+        let c = &self.contact;
+        let k_n = positive("contact.k_n", &c.k_n, tc.k_n)?;
+        let m_red = 0.5 * mass;
+        let eta_n = match (&c.eta_n, &c.e) {
+            (Some(_), Some(_)) => bail!(at.err(
+                "contact.e",
+                &c.e,
+                "",
+                "give either contact.eta_n or contact.e (which derives eta_n), not both"
+            )),
+            (_, Some(_)) => {
+                let e = val(&c.e).unwrap_or(1.0);
+                if !(e > 0.0 && e <= 1.0) {
+                    bail!(at.err(
+                        "contact.e",
+                        &c.e,
+                        "",
+                        "the target restitution must be in (0, 1]"
+                    ));
+                }
+                eta_n_for_e(e, k_n, m_red)
+            }
+            _ => non_negative("contact.eta_n", &c.eta_n, tc.eta_n)?,
+        };
+        let k_t = non_negative("contact.k_t", &c.k_t, k_n / 4.0)?;
+        let eta_t = non_negative("contact.eta_t", &c.eta_t, eta_n / 2.0)?;
+        let mu = non_negative("contact.mu", &c.mu, tc.mu)?;
+        let normal_force = match val(&c.normal_force).as_deref() {
+            None | Some("linear") => NormalForce::Linear,
+            Some("repulsive") => NormalForce::Repulsive,
+            Some(_) => bail!(at.err(
+                "contact.normal_force",
+                &c.normal_force,
+                "linear",
+                "valid: \"linear\" (k_n delta - eta_n v_n, may pull at the end of a contact: the thesis's law), \"repulsive\" (clamped at zero)"
+            )),
+        };
+        let contact = ContactParams {
+            k_n,
+            eta_n,
+            k_t,
+            eta_t,
+            mu,
+            diameter,
+            normal_force,
+        };
+        if NormalContact::new(k_n, eta_n, m_red).is_err() {
+            bail!(at.err(
+                "contact.eta_n",
+                &c.eta_n,
+                &eta_n.to_string(),
+                &format!(
+                    "the contact is critically damped or overdamped (eta_n >= 2 sqrt(k_n M) = {:.4} with M = m/2): discs would not bounce",
+                    2.0 * (k_n * m_red).sqrt()
+                )
+            ));
+        }
+
+        let mut scene = Scene {
+            contact,
+            mass,
+            inertia,
+            particles: count,
+            width,
+            height,
+            boundary,
+            integrator,
+            dt: 1.0,
+            skin: thesis.skin,
+        };
+        let t_c = scene.contact_time();
+        let t = &self.time;
+        scene.dt = match (&t.dt, &t.dt_over_tc) {
+            (Some(_), Some(_)) => bail!(at.err(
+                "time.dt_over_tc",
+                &t.dt_over_tc,
+                "",
+                "give either time.dt or time.dt_over_tc, not both"
+            )),
+            (Some(_), None) => positive("time.dt", &t.dt, 0.0)?,
+            (None, _) => positive("time.dt_over_tc", &t.dt_over_tc, 0.02)? * t_c,
+        };
+        if scene.dt > t_c / 10.0 {
+            let (key, v) = if t.dt.is_some() {
+                ("time.dt", &t.dt)
+            } else {
+                ("time.dt_over_tc", &t.dt_over_tc)
+            };
+            bail!(at.err(
+                key,
+                v,
+                "0.02",
+                &format!(
+                    "dt = {:.4e} does not resolve the contact (t_c = {t_c:.4e}): it must be at most t_c / 10 = {:.4e} (time.dt_over_tc <= 0.1; 0.02 is usual)",
+                    scene.dt,
+                    t_c / 10.0
+                )
+            ));
+        }
+        let length = match (&t.duration, &t.steps) {
+            (Some(_), Some(_)) => bail!(at.err(
+                "time.steps",
+                &t.steps,
+                "",
+                "give either time.duration or time.steps, not both"
+            )),
+            (_, Some(s)) => Length::Steps(*s.get_ref()),
+            _ => Length::Time(positive("time.duration", &t.duration, 5000.0)?),
+        };
+
+        let o = &self.output;
+        let outputs = Outputs {
+            energy_interval: positive("output.energy_interval", &o.energy_interval, 1.0)?,
+            profile_interval: positive("output.profile_interval", &o.profile_interval, 10.0)?,
+            profile_sample_interval: positive(
+                "output.profile_sample_interval",
+                &o.profile_sample_interval,
+                0.1,
+            )?,
+            slabs: val(&o.slabs).unwrap_or(180),
+            dump_interval: positive("output.dump_interval", &o.dump_interval, 100.0)?,
+        };
+        if outputs.slabs == 0 || outputs.slabs > 100_000 {
+            bail!(at.err(
+                "output.slabs",
+                &o.slabs,
+                "180",
+                "must be between 1 and 100000"
+            ));
+        }
+        for (key, v, x) in [
+            (
+                "output.energy_interval",
+                &o.energy_interval,
+                outputs.energy_interval,
+            ),
+            (
+                "output.profile_sample_interval",
+                &o.profile_sample_interval,
+                outputs.profile_sample_interval,
+            ),
+            (
+                "output.dump_interval",
+                &o.dump_interval,
+                outputs.dump_interval,
+            ),
+        ] {
+            if x < scene.dt {
+                bail!(at.err(
+                    key,
+                    v,
+                    "",
+                    &format!("must be at least one time step dt = {:.4e}", scene.dt)
+                ));
+            }
+        }
+        if outputs.profile_interval < outputs.profile_sample_interval {
+            bail!(at.err(
+                "output.profile_interval",
+                &o.profile_interval,
+                "10",
+                &format!(
+                    "must be at least output.profile_sample_interval = {}",
+                    outputs.profile_sample_interval
+                )
+            ));
+        }
+
+        // Can the discs be placed?
+        let free_height = match boundary {
+            Boundary::Walls(_) => height - 2.0 * diameter,
+            Boundary::LeesEdwards { .. } => height,
+        };
+        let disc_area = count as f64 * std::f64::consts::PI * diameter * diameter / 4.0;
+        let nu = disc_area / (width * free_height.max(0.0));
+        if !(free_height > 0.0 && nu <= MAX_PLACEABLE_AREA_FRACTION) {
+            bail!(at.err(
+                "particles.count",
+                &p.count,
+                &count.to_string(),
+                &format!(
+                    "{count} discs of diameter {diameter} in the free region {width} x {free_height} (box minus the walls' reach) is an area fraction of {nu:.3}: random placement cannot reach it (keep it at most {MAX_PLACEABLE_AREA_FRACTION}; the jamming limit of random addition is about 0.547)"
+                )
+            ));
+        }
+
+        // Capacity.
+        let cutoff = diameter + scene.skin;
+        let bound = max_neighbours(cutoff, diameter);
+        let neighbours = val(&self.capacity.neighbours).unwrap_or(24.max(2 * bound));
+        if neighbours < bound {
+            bail!(at.err(
+                "capacity.neighbours",
+                &self.capacity.neighbours,
+                "24",
+                &format!(
+                    "too small: a disc can have up to {bound} neighbours within the cutoff {cutoff} (diameter + skin) in the densest packing, more when discs overlap; use at least {bound} (default 24)"
+                )
+            ));
+        }
+        let cells_needed =
+            ((width / cutoff).floor().max(1.0) * (height / cutoff).floor().max(1.0)) as usize;
+        let cells = val(&self.capacity.cells).unwrap_or(cells_needed);
+        let capacity = Capacity::new(scene.discs(), neighbours, cells);
+
+        let resolved = Resolved {
+            name,
+            model,
+            scene,
+            seed,
+            temperature,
+            length,
+            outputs,
+            capacity,
+        };
+        // The kernel's checks, mapped to keys.
+        resolved
+            .check_with_kernel()
+            .map_err(|e| kernel_setup_error(&at, self, e, &resolved))?;
+        Ok(resolved)
+    }
+}
+
+/// A kernel setup error as a message naming the scene key.
+fn kernel_setup_error(at: &Place<'_>, f: &SceneFile, e: SetupError, r: &Resolved) -> anyhow::Error {
+    let key_of = |name: &str| -> (&'static str, Option<Range<usize>>) {
+        let span = |v: &S<f64>| v.as_ref().map(|s| s.span());
+        match name {
+            "k_n" => ("contact.k_n", span(&f.contact.k_n)),
+            "eta_n" => ("contact.eta_n", span(&f.contact.eta_n)),
+            "k_t" => ("contact.k_t", span(&f.contact.k_t)),
+            "eta_t" => ("contact.eta_t", span(&f.contact.eta_t)),
+            "mu" => ("contact.mu", span(&f.contact.mu)),
+            "diameter" => ("particles.diameter", span(&f.particles.diameter)),
+            "mass" => ("particles.mass", span(&f.particles.mass)),
+            "inertia" => ("particles.inertia", span(&f.particles.inertia)),
+            "width" => ("box.width", span(&f.box_.width)),
+            "height" => ("box.height", span(&f.box_.height)),
+            "dt" => ("time.dt", span(&f.time.dt)),
+            "wall speed" | "Lees-Edwards speed" => ("boundary.speed", span(&f.boundary.speed)),
+            "wall gamma" => ("boundary.gamma", span(&f.boundary.gamma)),
+            "wall mass ratio" => ("boundary.mass_ratio", span(&f.boundary.mass_ratio)),
+            _ => ("(scene)", None),
+        }
+    };
+    let located = |key: &str, span: Option<Range<usize>>, msg: String| match span {
+        Some(s) => anyhow!("{}: line {}: {key}: {msg}", at.file, at.line(s)),
+        None => anyhow!("{}: {key}: {msg}", at.file),
+    };
+    match e {
+        SetupError::Param(p) => {
+            let name = match p {
+                ParamError::NotFinite(n) | ParamError::NotPositive(n) | ParamError::Negative(n) => n,
+                _ => "",
+            };
+            let (key, span) = key_of(name);
+            located(key, span, p.to_string())
+        }
+        SetupError::BoxTooSmall => {
+            let (key, span) = key_of("width");
+            located(
+                key,
+                span,
+                format!(
+                    "the box is too small: it must be at least 3 cutoffs (diameter + skin = {}) wide in every periodic direction",
+                    r.scene.contact.diameter + r.scene.skin
+                ),
+            )
+        }
+        SetupError::StepTooLarge => located("time.dt", f.time.dt.as_ref().map(|s| s.span()), e.to_string()),
+        SetupError::Capacity(CapacityError::Cells { needed, capacity }) => located(
+            "capacity.cells",
+            f.capacity.cells.as_ref().map(|s| s.span()),
+            format!("the box needs {needed} cells but capacity.cells is {capacity}: raise it or leave it out (granshear sizes it)"),
+        ),
+        SetupError::Capacity(c) => located("capacity", None, c.to_string()),
+        _ => anyhow!("{}: {e}", at.file),
+    }
+}
+
+/// An initial-state error as a message naming the scene key.
+pub fn init_error(file: &str, e: InitError) -> anyhow::Error {
+    match e {
+        InitError::CannotPlace { .. } => {
+            anyhow!("{file}: particles.count: {e}; lower particles.count or enlarge the box")
+        }
+        InitError::BadTemperature => anyhow!("{file}: particles.temperature: {e}"),
+        _ => anyhow!("{file}: {e}"),
+    }
+}
+
+impl Resolved {
+    fn check_with_kernel(&self) -> Result<(), SetupError> {
+        fn try_new<M: Model>(r: &Resolved) -> Result<(), SetupError> {
+            // Sim::new checks the scene against the capacity; the buffers it needs are sized
+            // from the capacity, so this allocates what a run would.
+            r.scene.validate()?;
+            let size = r.capacity.storage::<M>();
+            let mut reals = vec![0.0f64; size.reals];
+            let mut idx = vec![0u32; size.indices];
+            Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut idx).map(|_| ())
+        }
+        match self.model {
+            ModelKind::Frictional => try_new::<Frictional>(self),
+            ModelKind::Smooth => try_new::<Smooth>(self),
+        }
+    }
+
+    /// Restitution and contact time of a particle pair (reduced mass m/2).
+    pub fn pair_contact(&self) -> Option<NormalContact<f64>> {
+        let c = &self.scene.contact;
+        NormalContact::new(c.k_n, c.eta_n, 0.5 * self.scene.mass).ok()
+    }
+
+    /// Restitution and contact time against a wall disc (reduced mass ~m: the wall is heavy).
+    pub fn wall_contact(&self) -> Option<NormalContact<f64>> {
+        let c = &self.scene.contact;
+        match self.scene.boundary {
+            Boundary::Walls(w) => {
+                let mw = w.mass_ratio * self.scene.mass * self.scene.wall_discs() as f64;
+                let m_red = self.scene.mass * mw / (self.scene.mass + mw);
+                NormalContact::new(c.k_n, c.eta_n, m_red).ok()
+            }
+            Boundary::LeesEdwards { .. } => None,
+        }
+    }
+
+    /// Mean area fraction N (pi sigma^2/4) / (W Delta).
+    pub fn area_fraction(&self) -> f64 {
+        let s = &self.scene;
+        s.particles as f64 * std::f64::consts::PI * s.contact.diameter.powi(2)
+            / 4.0
+            / (s.width * s.height)
+    }
+
+    /// The resolved scene as TOML: every key with its value (defaults filled in), which reads
+    /// back to the same scene, plus a `[derived]` table (restitution, contact times, dt / t_c,
+    /// area fraction, wall discs, steps) for the reader.
+    pub fn to_toml(&self) -> String {
+        let s = &self.scene;
+        let c = &s.contact;
+        let mut out = String::new();
+        let mut line = |l: String| {
+            out.push_str(&l);
+            out.push('\n');
+        };
+        let model = match self.model {
+            ModelKind::Frictional => "frictional",
+            ModelKind::Smooth => "smooth",
+        };
+        let integrator = match s.integrator {
+            Integrator::AdamsBashforth2 => "adams-bashforth-2",
+            Integrator::VelocityVerlet => "velocity-verlet",
+        };
+        line("# The resolved scene: every default filled in, written by granshear.".into());
+        line(format!("name = {:?}", self.name));
+        line(format!("model = {model:?}"));
+        line(format!("integrator = {integrator:?}"));
+        line(format!("seed = {}", self.seed));
+        line(String::new());
+        line("[particles]".into());
+        line(format!("count = {}", s.particles));
+        line(format!("diameter = {:?}", c.diameter));
+        line(format!("mass = {:?}", s.mass));
+        line(format!("inertia = {:?}", s.inertia));
+        line(format!("temperature = {:?}", self.temperature));
+        line(String::new());
+        line("[box]".into());
+        line(format!("width = {:?}", s.width));
+        line(format!("height = {:?}", s.height));
+        line(String::new());
+        line("[boundary]".into());
+        match s.boundary {
+            Boundary::Walls(w) => {
+                line("kind = \"walls\"".into());
+                line(format!("speed = {:?}", w.speed));
+                line(format!("gamma = {:?}", w.gamma));
+                line(format!("mass_ratio = {:?}", w.mass_ratio));
+            }
+            Boundary::LeesEdwards { speed } => {
+                line("kind = \"lees-edwards\"".into());
+                line(format!("speed = {speed:?}"));
+            }
+        }
+        line(String::new());
+        line("[contact]".into());
+        line(format!("k_n = {:?}", c.k_n));
+        line(format!("eta_n = {:?}", c.eta_n));
+        line(format!("k_t = {:?}", c.k_t));
+        line(format!("eta_t = {:?}", c.eta_t));
+        line(format!("mu = {:?}", c.mu));
+        line(format!(
+            "normal_force = {:?}",
+            match c.normal_force {
+                NormalForce::Repulsive => "repulsive",
+                _ => "linear",
+            }
+        ));
+        line(String::new());
+        line("[time]".into());
+        line(format!("dt = {:?}", s.dt));
+        match self.length {
+            Length::Time(t) => line(format!("duration = {t:?}")),
+            Length::Steps(n) => line(format!("steps = {n}")),
+        }
+        line(String::new());
+        let o = &self.outputs;
+        line("[output]".into());
+        line(format!("energy_interval = {:?}", o.energy_interval));
+        line(format!("profile_interval = {:?}", o.profile_interval));
+        line(format!(
+            "profile_sample_interval = {:?}",
+            o.profile_sample_interval
+        ));
+        line(format!("slabs = {}", o.slabs));
+        line(format!("dump_interval = {:?}", o.dump_interval));
+        line(String::new());
+        line("[capacity]".into());
+        line(format!("neighbours = {}", self.capacity.neighbours));
+        line(format!("cells = {}", self.capacity.cells));
+        line(String::new());
+        line("# Derived, for the reader (ignored when read back).".into());
+        line("[derived]".into());
+        if let Some(p) = self.pair_contact() {
+            line(format!(
+                "e = {:?}  # particle-particle restitution exp(-pi a/b), (3.26)",
+                p.e
+            ));
+            line(format!(
+                "t_c = {:?}  # particle-particle contact time pi/b, (3.25)",
+                p.t_c
+            ));
+            line(format!("dt_over_tc = {:?}", s.dt / p.t_c));
+        }
+        if let Some(w) = self.wall_contact() {
+            line(format!(
+                "e_wall = {:?}  # against a wall disc (reduced mass ~m)",
+                w.e
+            ));
+            line(format!("t_c_wall = {:?}", w.t_c));
+        }
+        line(format!(
+            "area_fraction = {:?}  # N pi sigma^2 / 4 / (W Delta)",
+            self.area_fraction()
+        ));
+        line(format!("wall_discs = {}  # per wall", s.wall_discs()));
+        line(format!("steps = {}", self.length.steps(s.dt)));
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn resolve(text: &str) -> Result<Resolved> {
+        from_text("test.toml", text, "test")
+    }
+
+    fn err(text: &str) -> String {
+        format!("{:#}", resolve(text).unwrap_err())
+    }
+
+    #[test]
+    fn the_shipped_scenes_resolve() {
+        for f in [
+            "thesis-shear",
+            "thesis-e085",
+            "thesis-smooth",
+            "thesis-dense",
+            "thesis-lees-edwards",
+        ] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../scenes")
+                .join(format!("{f}.toml"));
+            let r = load(&path).unwrap_or_else(|e| panic!("{f}: {e:#}"));
+            assert_eq!(r.name, f);
+        }
+    }
+
+    #[test]
+    fn thesis_shear_is_the_thesis_scene() {
+        let r = resolve(THESIS_SHEAR).unwrap();
+        let t = Scene::<f64>::thesis();
+        assert_eq!(r.scene, t);
+        assert_eq!(r.model, ModelKind::Frictional);
+        let p = r.pair_contact().unwrap();
+        assert!((p.e - 0.8853567).abs() < 1e-7);
+        assert!((r.wall_contact().unwrap().e - 0.9175).abs() < 1e-4);
+    }
+
+    #[test]
+    fn round_trip_through_the_resolved_writer() {
+        for text in [
+            THESIS_SHEAR,
+            "model = \"smooth\"\n[contact]\ne = 0.85\n[time]\ndt_over_tc = 0.01\nsteps = 7\n[boundary]\nkind = \"lees-edwards\"\n",
+        ] {
+            let a = resolve(text).unwrap();
+            let written = a.to_toml();
+            let b = resolve(&written).unwrap_or_else(|e| panic!("{e:#}\n{written}"));
+            assert_eq!(a, b, "{written}");
+            assert_eq!(b.to_toml(), written);
+        }
+    }
+
+    #[test]
+    fn a_target_restitution_derives_eta_n() {
+        let r = resolve("[contact]\ne = 0.85\n").unwrap();
+        let c = r.pair_contact().unwrap();
+        assert!((c.e - 0.85).abs() < 1e-12, "{}", c.e);
+        assert!(
+            (r.scene.contact.eta_n - 4.0017).abs() < 1e-4,
+            "{}",
+            r.scene.contact.eta_n
+        );
+        assert_eq!(r.scene.contact.eta_t, r.scene.contact.eta_n / 2.0);
+        // The thesis's printed eta_n = 3 gives back its e.
+        assert!((eta_n_for_e(0.8853567, 3000.0, 0.5) - 3.0).abs() < 1e-5);
+        assert_eq!(eta_n_for_e(1.0, 3000.0, 0.5), 0.0);
+    }
+
+    #[test]
+    fn dt_as_a_fraction_of_the_contact_time() {
+        let r = resolve("[time]\ndt_over_tc = 0.05\n").unwrap();
+        let t_c = r.scene.contact_time();
+        assert!((r.scene.dt - 0.05 * t_c).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_scenes_name_key_line_and_what_is_valid() {
+        // unknown key: toml names it, the line and the valid keys
+        let e = err("[contact]\nk_n = 3000.0\nmuu = 0.2\n");
+        assert!(
+            e.contains("muu") && e.contains("line 3") && e.contains("mu"),
+            "{e}"
+        );
+        // unknown table
+        let e = err("seed = 2\n[contacts]\n");
+        assert!(e.contains("contacts") && e.contains("line 2"), "{e}");
+        // wrong type
+        let e = err("[particles]\ncount = \"many\"\n");
+        assert!(e.contains("line 2") && e.contains("count"), "{e}");
+        // negative stiffness
+        let e = err("[contact]\n\nk_n = -5.0\n");
+        assert!(
+            e.contains("line 3") && e.contains("contact.k_n") && e.contains("> 0"),
+            "{e}"
+        );
+        // area fraction that cannot be placed
+        let e = err("[particles]\ncount = 50000\n");
+        assert!(
+            e.contains("line 2") && e.contains("particles.count") && e.contains("0.5"),
+            "{e}"
+        );
+        // dt too large
+        let e = err("[time]\ndt = 0.01\n");
+        assert!(
+            e.contains("line 2") && e.contains("time.dt") && e.contains("t_c / 10"),
+            "{e}"
+        );
+        let e = err("[time]\ndt_over_tc = 0.5\n");
+        assert!(e.contains("time.dt_over_tc") && e.contains("<= 0.1"), "{e}");
+        // capacity too small
+        let e = err("[capacity]\nneighbours = 4\n");
+        assert!(
+            e.contains("line 2") && e.contains("capacity.neighbours") && e.contains("at least 12"),
+            "{e}"
+        );
+        let e = err("[capacity]\ncells = 10\n");
+        assert!(
+            e.contains("line 2") && e.contains("capacity.cells") && e.contains("needs"),
+            "{e}"
+        );
+        // unknown enumerated value lists the valid ones
+        let e = err("\nmodel = \"rough\"\n");
+        assert!(e.contains("line 2") && e.contains("\"smooth\""), "{e}");
+        // both e and eta_n
+        let e = err("[contact]\neta_n = 3.0\ne = 0.85\n");
+        assert!(e.contains("line 3") && e.contains("not both"), "{e}");
+        // restitution out of range
+        let e = err("[contact]\ne = 1.5\n");
+        assert!(e.contains("contact.e") && e.contains("(0, 1]"), "{e}");
+        // overdamped
+        let e = err("[contact]\neta_n = 200.0\n");
+        assert!(e.contains("line 2") && e.contains("overdamped"), "{e}");
+        // box too small for the cell list (kernel error, mapped to the key)
+        let e = err("[particles]\ncount = 2\n[box]\nwidth = 3.0\n");
+        assert!(e.contains("box.width") && e.contains("line 4"), "{e}");
+        // walls-only keys with Lees-Edwards
+        let e = err("[boundary]\nkind = \"lees-edwards\"\ngamma = 3.0\n");
+        assert!(e.contains("line 3") && e.contains("boundary.gamma"), "{e}");
+    }
+
+    #[test]
+    fn neighbour_bound() {
+        assert_eq!(max_neighbours(1.4, 1.0), 12);
+    }
+}
