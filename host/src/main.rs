@@ -1,5 +1,6 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
+mod analyse;
 mod bench;
 mod cli;
 mod output;

@@ -6,15 +6,19 @@
 //!   4.5-4.10; theta and theta_rot as log10, since they span decades from the hot start);
 //! - `profiles-late.svg`: nu, u_x, theta / max theta, omega against y, averaged over the last
 //!   quarter of the profile intervals (the latest state the run reached);
-//! - `snapshots/t<time>.svg`: every frame of the particle dump (fig. 4.2).
+//! - `snapshots/t<time>.svg`: every frame of the particle dump (fig. 4.2);
+//! - `clusters.csv` (`t,y,nu`) and `clusters.svg`: the dense clusters of each profile interval
+//!   (see [`crate::analyse`]) against t, and `summary.txt`: the energy's window means, when the
+//!   plateau is reached, and how many clusters there are when (also printed).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
 
+use crate::analyse;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
-use crate::output::table::read_columns;
+use crate::output::table::{read_columns, write_columns};
 use crate::output::{dump, snapshot, spacetime};
 
 /// Options of `granshear plot`.
@@ -37,7 +41,139 @@ pub fn all(dir: &Path) -> Result<()> {
     energy(dir)?;
     profiles(dir)?;
     snapshots(dir)?;
+    let text = summary(dir)?;
+    let path = dir.join("summary.txt");
+    std::fs::write(&path, &text).with_context(|| format!("cannot write {}", path.display()))?;
+    print!("{text}");
     Ok(())
+}
+
+/// Window of the energy means (time units) and the plateau tolerance per window.
+const ENERGY_WINDOW: f64 = 100.0;
+const PLATEAU_TOL: f64 = 0.02;
+/// Peaks closer than this many slabs are one cluster.
+const MERGE_SLABS: usize = 10;
+
+/// The measured summary (see [`crate::analyse`]); also writes clusters.csv and clusters.svg.
+fn summary(dir: &Path) -> Result<String> {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let e = read_columns(&dir.join("energy.csv"), &["t", "e_total"])?;
+    let win = analyse::windows(e.get("t"), e.get("e_total"), ENERGY_WINDOW);
+    let _ = writeln!(s, "run {}", dir.display());
+    let _ = writeln!(
+        s,
+        "energy: E(0) = {:.4e}, E(end, t = {:.1}) = {:.4e}",
+        e.get("e_total").first().copied().unwrap_or(f64::NAN),
+        e.get("t").last().copied().unwrap_or(f64::NAN),
+        e.get("e_total").last().copied().unwrap_or(f64::NAN)
+    );
+    match analyse::plateau(&win, PLATEAU_TOL) {
+        Some(t) => {
+            let _ = writeln!(
+                s,
+                "energy plateau from t = {t:.0} (first of three consecutive {ENERGY_WINDOW}-unit windows whose means change by < {:.0}%)",
+                100.0 * PLATEAU_TOL
+            );
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "energy plateau: not reached (no three consecutive {ENERGY_WINDOW}-unit windows changing by < {:.0}%)",
+                100.0 * PLATEAU_TOL
+            );
+        }
+    }
+    let _ = writeln!(s, "energy window means (window start: mean E):");
+    for (t, m) in &win {
+        let _ = writeln!(s, "  {t:8.0}: {m:.4e}");
+    }
+
+    let p = read_columns(&dir.join("profiles.csv"), &["t", "y", "nu"])?;
+    if p.rows() == 0 {
+        return Ok(s);
+    }
+    let g = spacetime::grid(p.get("t"), p.get("y"), p.get("nu"))?;
+    let nt = g.t.len();
+    let mut all = Vec::new();
+    let mut counts = Vec::with_capacity(nt);
+    for (i, &t) in g.t.iter().enumerate() {
+        let nu: Vec<f64> = (0..g.y.len()).map(|j| g.values[j * nt + i]).collect();
+        let pk = analyse::peaks(t, &g.y, &nu, MERGE_SLABS);
+        counts.push(pk.len());
+        all.extend(pk);
+    }
+    write_columns(
+        &dir.join("clusters.csv"),
+        &["t", "y", "nu"],
+        &[
+            &all.iter().map(|q| q.t).collect::<Vec<_>>(),
+            &all.iter().map(|q| q.y).collect::<Vec<_>>(),
+            &all.iter().map(|q| q.nu).collect::<Vec<_>>(),
+        ],
+    )?;
+    if !all.is_empty() {
+        let (ct, cy): (Vec<f64>, Vec<f64>) = all.iter().map(|q| (q.t, q.y)).unzip();
+        plot_svg(
+            &dir.join("clusters.svg"),
+            &Plot {
+                title: "dense clusters (smoothed nu > 1.5 nu_bar): position against time",
+                x_label: "t",
+                y_label: "y of the cluster",
+                log_y: false,
+            },
+            &[Series {
+                label: "cluster",
+                x: &ct,
+                y: &cy,
+                style: Style::Points,
+            }],
+        )?;
+    }
+    // From when is there exactly one cluster to the end?
+    let single_from = (0..nt).rev().take_while(|&i| counts[i] == 1).last();
+    match single_from {
+        Some(i) => {
+            let last = all.last().map_or(f64::NAN, |q| q.y);
+            let _ = writeln!(
+                s,
+                "one cluster in every interval from t = {:.0} to the end; at the end at y = {last:.1}",
+                g.t[i]
+            );
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "not a single cluster at the end ({} clusters)",
+                counts[nt - 1]
+            );
+        }
+    }
+    let _ = writeln!(
+        s,
+        "clusters per profile interval (t: y (nu) of each cluster | densest smoothed slab of the lower and upper halves, y (nu)):"
+    );
+    let step = (nt / 40).max(1);
+    for i in (0..nt).filter(|i| i % step == 0 || *i == nt - 1) {
+        let t = g.t[i];
+        let list: Vec<String> = all
+            .iter()
+            .filter(|q| q.t == t)
+            .map(|q| format!("{:.1} ({:.2})", q.y, q.nu))
+            .collect();
+        let nu: Vec<f64> = (0..g.y.len()).map(|j| g.values[j * nt + i]).collect();
+        let [lo, hi] = analyse::densest_halves(&g.y, &nu);
+        let _ = writeln!(
+            s,
+            "  {t:8.1}: {} | {:.1} ({:.2}), {:.1} ({:.2})",
+            list.join(", "),
+            lo.0,
+            lo.1,
+            hi.0,
+            hi.1
+        );
+    }
+    Ok(s)
 }
 
 fn energy(dir: &Path) -> Result<()> {
