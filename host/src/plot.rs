@@ -3,7 +3,8 @@
 //!
 //! - `energy.svg`: E_total, E_trans, E_rot against t, log scale (thesis fig. 4.3);
 //! - `spacetime-{nu,theta,ux,uy,omega,theta_rot}.svg`: the profiles against (t, y) (figs.
-//!   4.5-4.10; theta and theta_rot as log10, since they span decades from the hot start);
+//!   4.5-4.10; theta and theta_rot as log10, since they span decades from the hot start;
+//!   consecutive intervals averaged down to at most 100 time columns);
 //! - `profiles-late.svg`: nu, u_x, theta / max theta, omega against y, averaged over the last
 //!   quarter of the profile intervals (the latest state the run reached);
 //! - `snapshots/t<time>.svg`: every frame of the particle dump (fig. 4.2);
@@ -215,6 +216,9 @@ fn energy(dir: &Path) -> Result<()> {
     )
 }
 
+/// Space-time maps average consecutive profile intervals down to at most this many columns.
+const MAX_MAP_COLUMNS: usize = 100;
+
 const FIELDS: [&str; 8] = ["t", "y", "nu", "ux", "uy", "theta", "omega", "theta_rot"];
 
 fn profiles(dir: &Path) -> Result<()> {
@@ -273,7 +277,8 @@ fn profiles(dir: &Path) -> Result<()> {
     ];
     for (name, title, z, values, diverging) in maps {
         let g = spacetime::grid(p.get("t"), p.get("y"), &values)
-            .with_context(|| format!("{}: profiles.csv", dir.display()))?;
+            .with_context(|| format!("{}: profiles.csv", dir.display()))?
+            .coarsen(MAX_MAP_COLUMNS);
         if name == "omega" || name == "theta_rot" {
             // smooth discs: no spin to show
             if g.values.iter().all(|v| !v.is_finite() || *v == 0.0) {

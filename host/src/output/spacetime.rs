@@ -45,6 +45,47 @@ pub fn grid(t: &[f64], y: &[f64], v: &[f64]) -> Result<Grid> {
     })
 }
 
+impl Grid {
+    /// Averages groups of consecutive intervals so that at most `max_cols` columns remain (the
+    /// last group may be shorter); non-finite values are left out of the averages. Keeps a map
+    /// of thousands of intervals readable and its SVG small.
+    pub fn coarsen(&self, max_cols: usize) -> Grid {
+        let nt = self.t.len();
+        let k = nt.div_ceil(max_cols.max(1)).max(1);
+        if k == 1 {
+            return self.clone();
+        }
+        let nc = nt.div_ceil(k);
+        let mean = |it: &mut dyn Iterator<Item = f64>| {
+            let (mut s, mut n) = (0.0, 0usize);
+            for v in it.filter(|v| v.is_finite()) {
+                s += v;
+                n += 1;
+            }
+            if n > 0 {
+                s / n as f64
+            } else {
+                f64::NAN
+            }
+        };
+        let t = (0..nc)
+            .map(|c| mean(&mut self.t[c * k..((c + 1) * k).min(nt)].iter().copied()))
+            .collect();
+        let mut values = Vec::with_capacity(nc * self.y.len());
+        for j in 0..self.y.len() {
+            let row = &self.values[j * nt..(j + 1) * nt];
+            for c in 0..nc {
+                values.push(mean(&mut row[c * k..((c + 1) * k).min(nt)].iter().copied()));
+            }
+        }
+        Grid {
+            t,
+            y: self.y.clone(),
+            values,
+        }
+    }
+}
+
 /// Draws the grid as an SVG map; `diverging` puts white at zero (signed fields).
 pub fn write_svg(path: &Path, g: &Grid, title: &str, z_label: &str, diverging: bool) -> Result<()> {
     let (nt, ny) = (g.t.len(), g.y.len());
@@ -92,5 +133,9 @@ mod tests {
         assert_eq!(g.y, vec![-1.0, 0.0, 1.0]);
         assert_eq!(g.values, vec![1.0, 4.0, 2.0, 5.0, 3.0, 6.0]);
         assert!(grid(&t[..5], &y[..5], &v[..5]).is_err());
+        let c = g.coarsen(1);
+        assert_eq!(c.t, vec![2.0]);
+        assert_eq!(c.values, vec![2.5, 3.5, 4.5]);
+        assert_eq!(g.coarsen(5), g);
     }
 }
