@@ -45,3 +45,40 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Stability(args)) => crate::stability::run(args),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+        let cli = Cli::try_parse_from([
+            "granshear",
+            "run",
+            "s.toml",
+            "--out",
+            "o",
+            "--time",
+            "5",
+            "--seed",
+            "9",
+            "--force",
+        ])
+        .unwrap();
+        match cli.command {
+            Some(Command::Run(a)) => {
+                assert_eq!(a.time, Some(5.0));
+                assert_eq!(a.seed, Some(9));
+                assert!(a.force && a.threads == 1);
+            }
+            other => panic!("{other:?}"),
+        }
+        // --time and --steps exclude each other
+        assert!(
+            Cli::try_parse_from(["granshear", "run", "s.toml", "--time", "5", "--steps", "9"])
+                .is_err()
+        );
+    }
+}
