@@ -5,8 +5,9 @@
 //! - `spacetime-{nu,theta,ux,uy,omega,theta_rot}.svg`: the profiles against (t, y) (figs.
 //!   4.5-4.10; theta and theta_rot as log10, since they span decades from the hot start;
 //!   consecutive intervals averaged down to at most 100 time columns);
-//! - `profiles-late.svg`: nu, u_x, theta / max theta, omega against y, averaged over the last
-//!   quarter of the profile intervals (the latest state the run reached);
+//! - `profiles-late.svg` and `profiles-late.csv` (`y,nu,ux,theta,omega`): the profiles
+//!   against y, averaged over the last quarter of the profile intervals (the latest state the
+//!   run reached);
 //! - `snapshots/t<time>.svg`: every frame of the particle dump (fig. 4.2);
 //! - `clusters.csv` (`t,y,nu`) and `clusters.svg`: the dense clusters of each profile interval
 //!   (see [`crate::analyse`]) against t, and `summary.txt`: the energy's window means, when the
@@ -130,6 +131,39 @@ fn summary(dir: &Path) -> Result<String> {
                 style: Style::Points,
             }],
         )?;
+    }
+    // The late profiles at a few heights and at the densest slab.
+    let late = read_columns(
+        &dir.join("profiles-late.csv"),
+        &["y", "nu", "ux", "theta", "omega"],
+    )?;
+    let n = late.rows();
+    if n > 0 {
+        let _ = writeln!(
+            s,
+            "late profiles (last quarter of the intervals, t = {:.0}..{:.0}), y: nu, u_x, theta, omega:",
+            g.t[nt - (nt / 4).max(1)],
+            g.t[nt - 1]
+        );
+        let densest = (0..n)
+            .max_by(|&a, &b| late.get("nu")[a].total_cmp(&late.get("nu")[b]))
+            .unwrap_or(0);
+        let mut rows: Vec<usize> = [n / 36, n / 4, n / 2, 3 * n / 4, n - 1 - n / 36].to_vec();
+        rows.push(densest);
+        rows.sort_unstable();
+        rows.dedup();
+        for k in rows {
+            let _ = writeln!(
+                s,
+                "  y = {:6.1}: nu {:.3}, u_x {:+.3}, theta {:.3e}, omega {:+.3e}{}",
+                late.get("y")[k],
+                late.get("nu")[k],
+                late.get("ux")[k],
+                late.get("theta")[k],
+                late.get("omega")[k],
+                if k == densest { "  (densest)" } else { "" }
+            );
+        }
     }
     // From when is there exactly one cluster to the end?
     let single_from = (0..nt).rev().take_while(|&i| counts[i] == 1).last();
@@ -316,6 +350,11 @@ fn late_profiles(dir: &Path, p: &crate::output::table::Columns) -> Result<()> {
         avg(&g("theta")?),
         avg(&g("omega")?),
     );
+    write_columns(
+        &dir.join("profiles-late.csv"),
+        &["y", "nu", "ux", "theta", "omega"],
+        &[&nu.y, &nu_y, &ux_y, &th_y, &om_y],
+    )?;
     let th_max = th_y.iter().cloned().fold(0.0, f64::max).max(1e-300);
     let th_rel: Vec<f64> = th_y.iter().map(|v| v / th_max).collect();
     let title = format!(
