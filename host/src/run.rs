@@ -592,6 +592,32 @@ dump_interval = 1.0
     }
 
     #[test]
+    fn a_bad_scene_fails_before_anything_is_written() {
+        let dir = tmp("bad");
+        std::fs::create_dir_all(&dir).unwrap();
+        let scene = dir.join("bad.toml");
+        std::fs::write(&scene, "[contact]\nk_n = -1.0\n").unwrap();
+        let out = dir.join("out");
+        let args = RunArgs {
+            scene: scene.clone(),
+            out: Some(out.clone()),
+            time: None,
+            steps: None,
+            seed: None,
+            force: false,
+            threads: 1,
+            no_plots: true,
+        };
+        let e = format!("{:#}", run(&args).unwrap_err());
+        assert!(
+            e.contains("bad.toml") && e.contains("line 2") && e.contains("contact.k_n"),
+            "{e}"
+        );
+        assert!(!out.exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
     fn the_run_is_reproducible_from_its_seed() {
         let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
         let mut r = r;
