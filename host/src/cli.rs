@@ -16,6 +16,11 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Run a scene file: progress on the terminal, results (scene.toml, energy.csv,
+    /// profiles.csv, dump.lammpstrj, plots) in a folder.
+    Run(crate::run::RunArgs),
+    /// Redraw the plots of a run (also while it is still running) from its files.
+    Plot(crate::plot::PlotArgs),
     /// Measure particle-steps per second on the thesis scene (single thread).
     Bench(bench::BenchArgs),
     /// Restitution of the contact law: e, beta_0, Walton's line against two-body DEM collisions
@@ -32,10 +37,53 @@ pub enum Command {
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> Result<(), String> {
     match cli.command {
-        None => Err("no default job yet".into()),
+        None => crate::run::run_default()
+            .map(|_| ())
+            .map_err(|e| format!("{e:#}")),
+        Some(Command::Run(args)) => crate::run::run(&args)
+            .map(|_| ())
+            .map_err(|e| format!("{e:#}")),
+        Some(Command::Plot(args)) => crate::plot::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Collide(args)) => crate::collide::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Stability(args)) => crate::stability::run(args),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+        let cli = Cli::try_parse_from([
+            "granshear",
+            "run",
+            "s.toml",
+            "--out",
+            "o",
+            "--time",
+            "5",
+            "--seed",
+            "9",
+            "--force",
+        ])
+        .unwrap();
+        match cli.command {
+            Some(Command::Run(a)) => {
+                assert_eq!(a.time, Some(5.0));
+                assert_eq!(a.seed, Some(9));
+                assert!(a.force && a.threads == 1);
+            }
+            other => panic!("{other:?}"),
+        }
+        // --time and --steps exclude each other
+        assert!(
+            Cli::try_parse_from(["granshear", "run", "s.toml", "--time", "5", "--steps", "9"])
+                .is_err()
+        );
     }
 }

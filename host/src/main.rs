@@ -1,9 +1,13 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
+mod analyse;
 mod bench;
 mod cli;
 mod collide;
 mod output;
+mod plot;
+mod run;
+mod scene;
 mod stability;
 mod steady;
 mod threads;
