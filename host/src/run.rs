@@ -22,13 +22,14 @@ use anyhow::{anyhow, Context, Result};
 use clap::Args;
 use granshear_kernel::dem::error::StepError;
 use granshear_kernel::dem::observe::{energies, ProfileSums};
-use granshear_kernel::dem::{Boundary, CapacityError, Frictional, Model, Sim, Smooth};
+use granshear_kernel::dem::{Boundary, CapacityError, Frictional, Model, Parallel, Sim, Smooth};
 use granshear_kernel::rng::Rng;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::output::dir::OutputDir;
 use crate::output::dump::{Disc, DumpWriter, Frame};
 use crate::scene::{self, Length, ModelKind, Resolved};
+use crate::threads::Pool;
 
 /// The files a run writes (besides the plots), refused if present unless `--force`.
 pub const RESULTS: [&str; 4] = ["scene.toml", "energy.csv", "profiles.csv", "dump.lammpstrj"];
@@ -58,8 +59,9 @@ pub struct RunArgs {
     /// Overwrite the results of a previous run in the folder.
     #[arg(long)]
     pub force: bool,
-    /// Force-computation threads. Accepted for forward compatibility: the kernel does not yet
-    /// expose a parallel pair loop, so every run is single-threaded whatever this says.
+    /// Force-computation threads. 1 runs the kernel's fused single-threaded loop; more run its
+    /// parallel step on a thread pool. The results are bit-identical for any number (the same
+    /// forces summed in the same order), so this changes only the speed.
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub threads: usize,
     /// Skip the plots at the end (make them later with `granshear plot DIR`).
@@ -147,12 +149,9 @@ pub fn execute(
     dir.claim(&RESULTS)?;
     std::fs::write(dir.file("scene.toml")?, r.to_toml())
         .with_context(|| format!("cannot write {}", out.join("scene.toml").display()))?;
-    if threads > 1 {
-        eprintln!("note: --threads {threads}: the force computation is single-threaded for now");
-    }
     let summary = match r.model {
-        ModelKind::Frictional => simulate::<Frictional>(r, &dir)?,
-        ModelKind::Smooth => simulate::<Smooth>(r, &dir)?,
+        ModelKind::Frictional => simulate::<Frictional>(r, &dir, threads)?,
+        ModelKind::Smooth => simulate::<Smooth>(r, &dir, threads)?,
     };
     if plots {
         crate::plot::all(out).context("making the plots")?;
@@ -337,11 +336,28 @@ fn step_error(r: &Resolved, e: StepError, time: f64) -> anyhow::Error {
     anyhow!("the run stopped at t = {time:.4}: {e}; {hint}")
 }
 
-/// The run loop for model `M`.
-pub fn simulate<M: Model>(r: &Resolved, dir: &OutputDir) -> Result<Summary> {
+/// The run loop for model `M`, its forces on `threads` threads (1: the fused serial loop).
+pub fn simulate<M: Model>(r: &Resolved, dir: &OutputDir, threads: usize) -> Result<Summary> {
     let size = r.capacity.storage::<M>();
     let mut reals = vec![0.0f64; size.reals];
     let mut indices = vec![0u32; size.indices];
+    let parallel_size = Parallel::<f64>::storage(&r.capacity);
+    let (mut preals, mut pindices) = if threads > 1 {
+        (
+            vec![0.0f64; parallel_size.reals],
+            vec![0u32; parallel_size.indices],
+        )
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let mut parallel = if threads > 1 {
+        let pool = Pool::new(threads).map_err(|e| anyhow!(e))?;
+        let par = Parallel::new(&r.capacity, &mut preals, &mut pindices, 4 * threads)
+            .map_err(|e| anyhow!("parallel storage: {e}"))?;
+        Some((pool, par))
+    } else {
+        None
+    };
     let mut sim = Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut indices)
         .map_err(|e| anyhow!("scene {}: {e}", r.name))?;
     sim.randomize(&mut Rng::new(r.seed), r.temperature)
@@ -401,7 +417,11 @@ pub fn simulate<M: Model>(r: &Resolved, dir: &OutputDir) -> Result<Summary> {
     let mut interval_start = 0.0;
     let start = Instant::now();
     for step in 1..=total {
-        sim.step().map_err(|e| step_error(r, e, sim.clock().time))?;
+        let stepped = match &mut parallel {
+            Some((pool, par)) => sim.step_parallel(par, pool),
+            None => sim.step(),
+        };
+        stepped.map_err(|e| step_error(r, e, sim.clock().time))?;
         if step.is_multiple_of(s_every) {
             sums.accumulate(&sim);
         }
@@ -480,6 +500,27 @@ dump_interval = 1.0
         let p = std::env::temp_dir().join(format!("granshear-run-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&p);
         p
+    }
+
+    #[test]
+    fn one_two_and_three_threads_write_identical_results() {
+        let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+        let files = |threads: usize| {
+            let out = tmp(&format!("threads{threads}"));
+            execute(&r, &out, false, threads, false).unwrap();
+            let read = |f: &str| std::fs::read(out.join(f)).unwrap();
+            let all = (
+                read("energy.csv"),
+                read("profiles.csv"),
+                read("dump.lammpstrj"),
+            );
+            std::fs::remove_dir_all(&out).ok();
+            all
+        };
+        let one = files(1);
+        assert!(one.0.len() > 100 && one.1.len() > 100);
+        assert!(files(2) == one, "2 threads differ from 1");
+        assert!(files(3) == one, "3 threads differ from 1");
     }
 
     #[test]
