@@ -18,7 +18,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use anyhow::{anyhow, Context, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use clap::Args;
 use granshear_kernel::dem::error::StepError;
 use granshear_kernel::dem::observe::{energies, ProfileSums};
@@ -26,13 +26,20 @@ use granshear_kernel::dem::{Boundary, CapacityError, Frictional, Model, Parallel
 use granshear_kernel::rng::Rng;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::output::checkpoint::Checkpoint;
 use crate::output::dir::OutputDir;
 use crate::output::dump::{Disc, DumpWriter, Frame};
 use crate::scene::{self, Length, ModelKind, Resolved};
 use crate::threads::Pool;
 
 /// The files a run writes (besides the plots), refused if present unless `--force`.
-pub const RESULTS: [&str; 4] = ["scene.toml", "energy.csv", "profiles.csv", "dump.lammpstrj"];
+pub const RESULTS: [&str; 5] = [
+    "scene.toml",
+    "energy.csv",
+    "profiles.csv",
+    "dump.lammpstrj",
+    "checkpoint.postcard",
+];
 
 /// The length of `granshear` without arguments: the default scene for 500 time units
 /// (0.6 M steps; about two minutes on one loaded core of the project's machines).
@@ -67,6 +74,11 @@ pub struct RunArgs {
     /// Skip the plots at the end (make them later with `granshear plot DIR`).
     #[arg(long)]
     pub no_plots: bool,
+    /// Continue from a checkpoint (the `checkpoint.postcard` every run writes at its end)
+    /// instead of a fresh start, for --time or --steps more, into a new results folder. The
+    /// scene file must describe the checkpoint's scene; the run continues bit-identically.
+    #[arg(long, value_name = "CHECKPOINT")]
+    pub resume: Option<PathBuf>,
 }
 
 /// What a finished run measured.
@@ -90,7 +102,14 @@ pub fn run(args: &RunArgs) -> Result<Summary> {
         .out
         .clone()
         .unwrap_or_else(|| Path::new("runs").join(&r.name));
-    execute(&r, &out, args.force, args.threads, !args.no_plots)
+    execute_from(
+        &r,
+        &out,
+        args.force,
+        args.threads,
+        !args.no_plots,
+        args.resume.as_deref(),
+    )
 }
 
 /// `granshear` without arguments: the embedded thesis-shear scene for [`DEFAULT_LENGTH`] into
@@ -137,7 +156,7 @@ fn apply_overrides(r: &mut Resolved, args: &RunArgs) -> Result<()> {
     Ok(())
 }
 
-/// Runs a resolved scene into `out`.
+/// Runs a resolved scene into `out` from a fresh start.
 pub fn execute(
     r: &Resolved,
     out: &Path,
@@ -145,13 +164,25 @@ pub fn execute(
     threads: usize,
     plots: bool,
 ) -> Result<Summary> {
+    execute_from(r, out, force, threads, plots, None)
+}
+
+/// Runs a resolved scene into `out`, from a fresh start or from the checkpoint `resume`.
+pub fn execute_from(
+    r: &Resolved,
+    out: &Path,
+    force: bool,
+    threads: usize,
+    plots: bool,
+    resume: Option<&Path>,
+) -> Result<Summary> {
     let dir = OutputDir::create(out, force)?;
     dir.claim(&RESULTS)?;
     std::fs::write(dir.file("scene.toml")?, r.to_toml())
         .with_context(|| format!("cannot write {}", out.join("scene.toml").display()))?;
     let summary = match r.model {
-        ModelKind::Frictional => simulate::<Frictional>(r, &dir, threads)?,
-        ModelKind::Smooth => simulate::<Smooth>(r, &dir, threads)?,
+        ModelKind::Frictional => simulate::<Frictional>(r, &dir, threads, resume)?,
+        ModelKind::Smooth => simulate::<Smooth>(r, &dir, threads, resume)?,
     };
     if plots {
         crate::plot::all(out).context("making the plots")?;
@@ -336,11 +367,37 @@ fn step_error(r: &Resolved, e: StepError, time: f64) -> anyhow::Error {
     anyhow!("the run stopped at t = {time:.4}: {e}; {hint}")
 }
 
-/// The run loop for model `M`, its forces on `threads` threads (1: the fused serial loop).
-pub fn simulate<M: Model>(r: &Resolved, dir: &OutputDir, threads: usize) -> Result<Summary> {
+/// The run loop for model `M`, its forces on `threads` threads (1: the fused serial loop),
+/// from a fresh start or from the checkpoint `resume`; ends by writing a checkpoint.
+pub fn simulate<M: Model>(
+    r: &Resolved,
+    dir: &OutputDir,
+    threads: usize,
+    resume: Option<&Path>,
+) -> Result<Summary> {
     let size = r.capacity.storage::<M>();
-    let mut reals = vec![0.0f64; size.reals];
-    let mut indices = vec![0u32; size.indices];
+    let (mut reals, mut indices, resumed_clock) = match resume {
+        Some(path) => {
+            let ck = Checkpoint::load(path)?;
+            if ck.model != M::NAME {
+                bail!(
+                    "{}: a {} checkpoint, but the scene's model is {}",
+                    path.display(),
+                    ck.model,
+                    M::NAME
+                );
+            }
+            if ck.scene != r.scene || ck.capacity != r.capacity {
+                bail!(
+                    "{}: the checkpoint's scene or capacity differs from scene {}: resume with the scene file the checkpoint was made with",
+                    path.display(),
+                    r.name
+                );
+            }
+            (ck.reals, ck.indices, Some(ck.clock))
+        }
+        None => (vec![0.0f64; size.reals], vec![0u32; size.indices], None),
+    };
     let parallel_size = Parallel::<f64>::storage(&r.capacity);
     let (mut preals, mut pindices) = if threads > 1 {
         (
@@ -358,10 +415,19 @@ pub fn simulate<M: Model>(r: &Resolved, dir: &OutputDir, threads: usize) -> Resu
     } else {
         None
     };
-    let mut sim = Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut indices)
-        .map_err(|e| anyhow!("scene {}: {e}", r.name))?;
-    sim.randomize(&mut Rng::new(r.seed), r.temperature)
-        .map_err(|e| scene::init_error(&r.name, e))?;
+    let mut sim = match resumed_clock {
+        Some(clock) => {
+            Sim::<f64, M>::resume(&r.scene, &r.capacity, &mut reals, &mut indices, clock)
+                .map_err(|e| anyhow!("checkpoint of scene {}: {e}", r.name))?
+        }
+        None => {
+            let mut sim = Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut indices)
+                .map_err(|e| anyhow!("scene {}: {e}", r.name))?;
+            sim.randomize(&mut Rng::new(r.seed), r.temperature)
+                .map_err(|e| scene::init_error(&r.name, e))?;
+            sim
+        }
+    };
 
     let dt = r.scene.dt;
     let total = r.length.steps(dt);
@@ -414,7 +480,7 @@ pub fn simulate<M: Model>(r: &Resolved, dir: &OutputDir, threads: usize) -> Resu
     w.energy.flush()?;
     w.dump.write(&frame(&sim))?;
     let mut progress = Progress::new(total, s.particles);
-    let mut interval_start = 0.0;
+    let mut interval_start = sim.clock().time;
     let start = Instant::now();
     for step in 1..=total {
         let stepped = match &mut parallel {
@@ -463,9 +529,13 @@ pub fn simulate<M: Model>(r: &Resolved, dir: &OutputDir, threads: usize) -> Resu
     }
     progress.finish();
     let seconds = start.elapsed().as_secs_f64();
+    // The last use of `sim`: its buffers are free for the checkpoint from here on.
+    let clock = *sim.clock();
+    Checkpoint::new(M::NAME, r.scene, r.capacity, clock, reals, indices)
+        .save(&dir.file("checkpoint.postcard")?)?;
     Ok(Summary {
         steps: total,
-        time: sim.clock().time,
+        time: clock.time,
         seconds,
         particle_steps_per_second: s.particles as f64 * total as f64 / seconds.max(1e-9),
     })
@@ -500,6 +570,54 @@ dump_interval = 1.0
         let p = std::env::temp_dir().join(format!("granshear-run-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&p);
         p
+    }
+
+    #[test]
+    fn a_run_resumed_from_its_checkpoint_ends_where_a_straight_run_ends() {
+        let last_energy = |out: &Path| {
+            let text = std::fs::read_to_string(out.join("energy.csv")).unwrap();
+            text.lines().last().unwrap().to_string()
+        };
+        let r3 = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+        let n = r3.length.steps(r3.scene.dt);
+        let twice = TINY.replace("duration = 3.0", &format!("steps = {}", 2 * n));
+        let r6 = scene::from_text("tiny.toml", &twice, "tiny").unwrap();
+        let (straight, first, second) = (tmp("straight"), tmp("first"), tmp("second"));
+        execute(&r6, &straight, false, 1, false).unwrap();
+        execute(&r3, &first, false, 1, false).unwrap();
+        // The same scene (dt, box, ...), n more steps from the checkpoint after n steps.
+        let summary = execute_from(
+            &r3,
+            &second,
+            false,
+            1,
+            false,
+            Some(&first.join("checkpoint.postcard")),
+        )
+        .unwrap();
+        assert_eq!(summary.steps, n);
+        assert_eq!(last_energy(&second), last_energy(&straight));
+        // A checkpoint of another scene is refused with a message.
+        let other = scene::from_text(
+            "tiny.toml",
+            &TINY.replace("width = 30.0", "width = 31.0"),
+            "tiny",
+        )
+        .unwrap();
+        let err = execute_from(
+            &other,
+            &tmp("other"),
+            false,
+            1,
+            false,
+            Some(&first.join("checkpoint.postcard")),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains("differs from scene"), "{err}");
+        for d in [straight, first, second] {
+            std::fs::remove_dir_all(d).ok();
+        }
     }
 
     #[test]
@@ -648,6 +766,7 @@ dump_interval = 1.0
             force: false,
             threads: 1,
             no_plots: true,
+            resume: None,
         };
         let e = format!("{:#}", run(&args).unwrap_err());
         assert!(

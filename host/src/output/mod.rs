@@ -1,5 +1,6 @@
 //! Shared output helpers of the host: result folders, CSV tables and x-y plots.
 //!
+//! - [`checkpoint`]: the complete simulation state in a postcard file, for restarts.
 //! - [`dir`]: an output folder that refuses to overwrite existing results unless forced.
 //! - [`table`]: CSV columns in and out (the `csv` crate), with errors naming file, line, column.
 //! - [`lines`]: x-y plots (lines and points) as SVG (the `plotters` crate).
@@ -9,6 +10,7 @@
 //! - [`spacetime`]: space-time maps f(y, t) of binned profiles (thesis figs. 4.5-4.10).
 //! - [`snapshot`]: pictures of the discs of a dump frame (thesis fig. 4.2).
 
+pub mod checkpoint;
 pub mod dir;
 pub mod dump;
 pub mod heatmap;
