@@ -17,14 +17,13 @@ use std::ops::Range;
 use std::path::Path;
 
 use anyhow::{anyhow, bail, Context, Result};
-use granshear_kernel::collision::normal::NormalContact;
+use granshear_kernel::collision::normal::{eta_n_for, EndOfContact, NormalContact};
 use granshear_kernel::dem::error::{InitError, SetupError};
 use granshear_kernel::dem::params::ParamError;
 use granshear_kernel::dem::{
     Boundary, Capacity, CapacityError, ContactParams, Frictional, Integrator, Model, NormalForce,
     Scene, Sim, Smooth, WallParams,
 };
-use granshear_kernel::Real;
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
@@ -256,22 +255,6 @@ pub fn from_text(file: &str, text: &str, default_name: &str) -> Result<Resolved>
     parse(file, text)?.resolve(file, text, default_name)
 }
 
-/// eta_n that gives restitution `e` (0 < e <= 1) for stiffness `k_n` and reduced mass `m_red`
-/// (underdamped linear spring-dashpot, (3.26) inverted): with L = -ln e,
-/// eta_n = 2 M L sqrt(k_n / M) / sqrt(pi^2 + L^2).
-///
-/// ```text
-/// e = exp(-pi a / b), a = eta_n / (2M), b = sqrt(k_n/M - a^2)
-/// => a / b = L / pi => a^2 = (k_n/M) L^2 / (pi^2 + L^2)
-/// ```
-///
-/// (The `collision` branch has the kernel's own inverse, `collision::normal::eta_n_for`; it does
-/// not build against the current kernel yet, so the host carries this closed form.)
-pub fn eta_n_for_e(e: f64, k_n: f64, m_red: f64) -> f64 {
-    let l = -Real::ln(e);
-    2.0 * m_red * l * Real::sqrt(k_n / m_red) / Real::sqrt(std::f64::consts::PI.sq() + l * l)
-}
-
 /// The largest number of non-overlapping discs of diameter `sigma` whose centres can lie
 /// within `cutoff` of a disc's centre: the discs then fit in a circle of radius
 /// cutoff + sigma/2 at most at the hexagonal packing fraction pi / sqrt(12), minus the disc
@@ -385,6 +368,16 @@ impl SceneFile {
         let c = &self.contact;
         let k_n = positive("contact.k_n", &c.k_n, tc.k_n)?;
         let m_red = 0.5 * mass;
+        let normal_force = match val(&c.normal_force).as_deref() {
+            None | Some("linear") => NormalForce::Linear,
+            Some("repulsive") => NormalForce::Repulsive,
+            Some(_) => bail!(at.err(
+                "contact.normal_force",
+                &c.normal_force,
+                "linear",
+                "valid: \"linear\" (k_n delta - eta_n v_n, may pull at the end of a contact: the thesis's law), \"repulsive\" (clamped at zero)"
+            )),
+        };
         let eta_n = match (&c.eta_n, &c.e) {
             (Some(_), Some(_)) => bail!(at.err(
                 "contact.e",
@@ -402,23 +395,21 @@ impl SceneFile {
                         "the target restitution must be in (0, 1]"
                     ));
                 }
-                eta_n_for_e(e, k_n, m_red)
+                // The kernel's inverse of (3.26), with the end of contact the normal-force law
+                // implies (overlap zero for the linear law, force zero for the repulsive one).
+                let end = match normal_force {
+                    NormalForce::Linear => EndOfContact::OverlapZero,
+                    NormalForce::Repulsive => EndOfContact::ForceZero,
+                };
+                eta_n_for(e, k_n, m_red, end).map_err(|err| {
+                    anyhow!(at.err("contact.e", &c.e, "", &format!("no eta_n gives it: {err}")))
+                })?
             }
             _ => non_negative("contact.eta_n", &c.eta_n, tc.eta_n)?,
         };
         let k_t = non_negative("contact.k_t", &c.k_t, k_n / 4.0)?;
         let eta_t = non_negative("contact.eta_t", &c.eta_t, eta_n / 2.0)?;
         let mu = non_negative("contact.mu", &c.mu, tc.mu)?;
-        let normal_force = match val(&c.normal_force).as_deref() {
-            None | Some("linear") => NormalForce::Linear,
-            Some("repulsive") => NormalForce::Repulsive,
-            Some(_) => bail!(at.err(
-                "contact.normal_force",
-                &c.normal_force,
-                "linear",
-                "valid: \"linear\" (k_n delta - eta_n v_n, may pull at the end of a contact: the thesis's law), \"repulsive\" (clamped at zero)"
-            )),
-        };
         let contact = ContactParams {
             k_n,
             eta_n,
@@ -899,8 +890,8 @@ mod tests {
         );
         assert_eq!(r.scene.contact.eta_t, r.scene.contact.eta_n / 2.0);
         // The thesis's printed eta_n = 3 gives back its e.
-        assert!((eta_n_for_e(0.8853567, 3000.0, 0.5) - 3.0).abs() < 1e-5);
-        assert_eq!(eta_n_for_e(1.0, 3000.0, 0.5), 0.0);
+        let back: f64 = eta_n_for(0.8853567, 3000.0, 0.5, EndOfContact::OverlapZero).unwrap();
+        assert!((back - 3.0).abs() < 1e-5);
     }
 
     #[test]
