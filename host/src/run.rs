@@ -249,28 +249,15 @@ fn frame<M: Model>(sim: &Sim<'_, f64, M>) -> Frame {
         })
         .collect();
     discs.sort_by_key(|d| d.id);
-    let nw = s.wall_discs();
-    if nw > 0 {
-        // As the kernel places them (sim.rs place_walls): evenly spaced, shifted with the wall.
-        let spacing = s.width / nw as f64;
-        for (w, wall) in c.walls.iter().enumerate() {
-            let shift = wall.x - s.width * (wall.x / s.width).floor();
-            let y = if w == 0 {
-                -0.5 * s.height
-            } else {
-                0.5 * s.height
-            };
-            for k in 0..nw {
-                let x = (k as f64 * spacing + shift) % s.width;
-                discs.push(Disc {
-                    id: (s.particles + w * nw + k) as u32,
-                    kind: 2,
-                    pos: [x, y],
-                    vel: [wall.u, 0.0],
-                    omega: 0.0,
-                });
-            }
-        }
+    let (wall_pos, wall_vel) = sim.wall_discs();
+    for (k, (&pos, &vel)) in wall_pos.iter().zip(wall_vel).enumerate() {
+        discs.push(Disc {
+            id: (s.particles + k) as u32,
+            kind: 2,
+            pos,
+            vel,
+            omega: 0.0,
+        });
     }
     Frame {
         time: c.time,

@@ -229,6 +229,14 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         }
     }
 
+    /// The wall discs (empty for Lees-Edwards): positions and velocities of the lower wall's
+    /// discs, then the upper wall's, in their fixed order; their identities follow the
+    /// particles' (N + k). They move rigidly with their walls and do not spin.
+    pub fn wall_discs(&self) -> (&[[R; 2]], &[[R; 2]]) {
+        let (f, n) = (self.free, self.n);
+        (&self.b.discs.pos[f..n], &self.b.discs.vel[f..n])
+    }
+
     /// Sets the free disc with identity `id` (ignored if there is none; the spin is ignored by
     /// non-rotating models). x is wrapped into [0, W). Invalidates the neighbour list and the
     /// stored forces.
