@@ -768,8 +768,12 @@ fn check_force<R: Real, M: Model>(
                 let big_v = x(kin.dvx).hypot(x(kin.dvy)) + (half_d * spin).abs();
                 let reach = x(u_t).abs() + big_v * x(dt);
                 let tol = 2.0 * e * reach + 4.0 * e * big_v * x(dt) + 4.0 * den;
+                // Where the kernel's own v_t overflows its float type (f32: |v| > 3.4e38), the
+                // trial stretch is infinite and the truncation to the Coulomb limit is all that
+                // holds (checked above).
+                let overflowed = big_v > R::MAX.to_f64() / 4.0;
                 ensure!(
-                    le(u.abs(), reach + tol),
+                    overflowed || le(u.abs(), reach + tol),
                     "sliding lengthened the spring: |u_t| = {:e} > |u_old| + |v| dt = {reach:e}",
                     u.abs()
                 );
