@@ -42,11 +42,11 @@ fn too_many_cells_for_the_cell_capacity() {
     let mut st = storage_for::<Frictional>(&scene, 8);
     let cap = Capacity::new(10, 8, 100);
     let err = Sim::<f64, Frictional>::new(&scene, &cap, &mut st.reals, &mut st.indices).err();
-    // 20 / 1.4 -> 14 cells a side.
+    // 20 / 1.25 -> 16 cells a side (cutoff = diameter + the default skin 0.25).
     assert_eq!(
         err,
         Some(SetupError::Capacity(CapacityError::Cells {
-            needed: 196,
+            needed: 256,
             capacity: 100
         }))
     );

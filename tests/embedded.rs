@@ -7,7 +7,7 @@ use granshear_kernel::dem::{Boundary, Capacity, Scene, Sim, Smooth};
 use granshear_kernel::rng::Rng;
 use granshear_kernel::Real;
 
-const CAP: Capacity = Capacity::new(64, 12, 121);
+const CAP: Capacity = Capacity::new(64, 12, 144);
 const REALS: usize = CAP.storage::<Smooth>().reals;
 const INDICES: usize = CAP.storage::<Smooth>().indices;
 

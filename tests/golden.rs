@@ -36,7 +36,7 @@ fn golden_hash<M: Model>(integrator: Integrator, lees_edwards: bool) -> u64 {
 fn frictional_ab2_walls() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::AdamsBashforth2, false),
-        0x056d_e54d_a402_64f8
+        0x7094_9f24_47ec_c71a
     );
 }
 
@@ -44,7 +44,7 @@ fn frictional_ab2_walls() {
 fn frictional_vv_lees_edwards() {
     assert_eq!(
         golden_hash::<Frictional>(Integrator::VelocityVerlet, true),
-        0x384f_6a28_b65e_0a21
+        0x8d84_ea2b_a684_4bdd
     );
 }
 
@@ -52,6 +52,6 @@ fn frictional_vv_lees_edwards() {
 fn smooth_ab2_walls() {
     assert_eq!(
         golden_hash::<Smooth>(Integrator::AdamsBashforth2, false),
-        0x34e9_8bbe_aeb7_a390
+        0x5506_18c9_ddce_8e18
     );
 }

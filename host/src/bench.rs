@@ -19,7 +19,7 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 20_000)]
     pub steps: u64,
     /// Neighbour-list skin (sigma units).
-    #[arg(long, default_value_t = 0.4)]
+    #[arg(long, default_value_t = 0.25)]
     pub skin: f64,
     /// Initial temperature theta = <|c|^2>.
     #[arg(long, default_value_t = 1.0)]

@@ -258,7 +258,7 @@ pub fn from_text(file: &str, text: &str, default_name: &str) -> Result<Resolved>
 /// The largest number of non-overlapping discs of diameter `sigma` whose centres can lie
 /// within `cutoff` of a disc's centre: the discs then fit in a circle of radius
 /// cutoff + sigma/2 at most at the hexagonal packing fraction pi / sqrt(12), minus the disc
-/// itself. A bound, not exact (12 for the default cutoff 1.4).
+/// itself. A bound, not exact (10 for the default cutoff 1.25).
 pub fn max_neighbours(cutoff: f64, sigma: f64) -> usize {
     let r = cutoff + 0.5 * sigma;
     let hex = std::f64::consts::PI / 12f64.sqrt();
@@ -938,7 +938,7 @@ mod tests {
         // capacity too small
         let e = err("[capacity]\nneighbours = 4\n");
         assert!(
-            e.contains("line 2") && e.contains("capacity.neighbours") && e.contains("at least 12"),
+            e.contains("line 2") && e.contains("capacity.neighbours") && e.contains("at least 10"),
             "{e}"
         );
         let e = err("[capacity]\ncells = 10\n");

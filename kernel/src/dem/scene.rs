@@ -39,8 +39,9 @@ pub struct Scene<R> {
     pub integrator: Integrator,
     /// Time step dt (> 0, below t_c / 10). The thesis gives none; granshear uses t_c / 50.
     pub dt: R,
-    /// Neighbour-list skin (> 0): pairs within sigma + skin are listed. 0.4 as in LAMMPS
-    /// granular examples.
+    /// Neighbour-list skin (> 0): pairs within sigma + skin are listed. Default 0.25, the
+    /// fastest on the thesis scene (docs/PERFORMANCE.md: 0.2-0.25 beat LAMMPS's usual 0.4 by 7%
+    /// on the clock, fewer pairs to scan outweighing more rebuilds).
     pub skin: R,
 }
 
@@ -62,7 +63,7 @@ impl<R: Real> Scene<R> {
             boundary: Boundary::Walls(WallParams::thesis()),
             integrator: Integrator::AdamsBashforth2,
             dt: t_c / R::from_f64(50.0),
-            skin: R::from_f64(0.4),
+            skin: R::from_f64(0.25),
         }
     }
 
