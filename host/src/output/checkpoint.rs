@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 /// The first bytes of every checkpoint file.
 const MAGIC: [u8; 8] = *b"GRSHCKPT";
 /// The format version this build writes and reads.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 
 /// A saved simulation.
 #[derive(Debug, Serialize, Deserialize, PartialEq)]
@@ -157,7 +157,8 @@ mod tests {
         bytes.extend(postcard::to_stdvec(&(VERSION + 1)).unwrap());
         std::fs::write(&path, bytes).unwrap();
         let err = Checkpoint::load(&path).unwrap_err().to_string();
-        assert!(err.contains("format version 2"), "{err}");
+        let expected = format!("format version {}", VERSION + 1);
+        assert!(err.contains(&expected), "{err}");
         std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -97,38 +97,87 @@ impl<R: Real> Grid<R> {
         c.clamp(0, nx - 1) as usize
     }
 
+    /// The columns c0..=c1 (unwrapped indices within two grid widths of the grid, c0 <= c1) as
+    /// at most two runs of adjacent wrapped columns (a, b), a <= b: two when the range crosses
+    /// the periodic seam. A range wider than the grid is cut to one grid width, so that no
+    /// column appears twice.
+    #[inline]
+    pub fn column_runs(&self, c0: i64, c1: i64) -> Runs {
+        let nx = self.nx;
+        let a = self.wrap_column(c0);
+        let len = ((c1 - c0).max(0) as usize + 1).min(nx);
+        if a + len <= nx {
+            Runs {
+                runs: [(a, a + len - 1), (0, 0)],
+                count: 1,
+            }
+        } else {
+            Runs {
+                runs: [(a, nx - 1), (0, a + len - 1 - nx)],
+                count: 2,
+            }
+        }
+    }
+
     /// The row of y, clipped to the grid (a disc outside the walls lands in the edge row).
     #[inline]
     pub fn row(&self, y: R) -> usize {
         cell_index((y - self.y0) * self.inv_cy).clamp(0, self.ny as i64 - 1) as usize
     }
 
-    /// Sorts discs 0..n into cells: `cell_of[i]` is the cell of disc i, the members of cell c are
-    /// `items[start[c]..start[c + 1]]` in increasing order.
-    pub fn bin(&self, pos: &[[R; 2]], cell_of: &mut [u32], items: &mut [u32], start: &mut [u32]) {
+    /// The cell of a position.
+    #[inline]
+    pub fn cell(&self, [x, y]: [R; 2]) -> usize {
+        self.row(y) * self.nx + self.column(x)
+    }
+
+    /// Sorts the discs at `pos`, numbered from `first`, into cells by a counting sort: the
+    /// members of cell c are `items[start[c]..start[c + 1]]`, in increasing order. `cell_of`
+    /// (as long as `pos`) is scratch for each disc's cell.
+    pub fn bin(
+        &self,
+        pos: &[[R; 2]],
+        first: u32,
+        cell_of: &mut [u32],
+        items: &mut [u32],
+        start: &mut [u32],
+    ) {
         let nc = self.cells();
         let start = &mut start[..=nc];
         start.fill(0);
-        for (c, &[xi, yi]) in cell_of.iter_mut().zip(pos) {
-            let cell = self.row(yi) * self.nx + self.column(xi);
+        for (c, &p) in cell_of.iter_mut().zip(pos) {
+            let cell = self.cell(p);
             *c = cell as u32;
             start[cell] += 1;
         }
-        let mut begin = 0;
+        // Inclusive sums: start[c] is the end of cell c; filling backwards from the ends leaves
+        // each start[c] at the beginning of cell c and the members in increasing order.
+        let mut end = 0;
         for s in start[..nc].iter_mut() {
-            let count = *s;
-            *s = begin;
-            begin += count;
+            end += *s;
+            *s = end;
         }
-        for (i, &c) in cell_of.iter().enumerate() {
+        start[nc] = end;
+        for (k, &c) in cell_of.iter().enumerate().take(pos.len()).rev() {
             let slot = &mut start[c as usize];
-            items[*slot as usize] = i as u32;
-            *slot += 1;
+            *slot -= 1;
+            items[*slot as usize] = first + k as u32;
         }
-        for c in (1..=nc).rev() {
-            start[c] = start[c - 1];
-        }
-        start[0] = 0;
+    }
+}
+
+/// One or two runs of adjacent columns ([`Grid::column_runs`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Runs {
+    runs: [(usize, usize); 2],
+    count: usize,
+}
+
+impl Runs {
+    /// The runs (a, b), a <= b.
+    #[inline]
+    pub fn as_slice(&self) -> &[(usize, usize)] {
+        &self.runs[..self.count.min(2)]
     }
 }
 
@@ -166,15 +215,28 @@ mod tests {
         let mut cell_of = [0u32; 5];
         let mut items = [0u32; 5];
         let mut start = [0u32; 65];
-        grid.bin(&pos, &mut cell_of, &mut items, &mut start);
+        grid.bin(&pos, 10, &mut cell_of, &mut items, &mut start);
         assert_eq!(start[64], 5);
-        assert_eq!(&items[start[0] as usize..start[1] as usize], &[0, 3]);
-        for (i, &c) in cell_of.iter().enumerate() {
-            let members = &items[start[c as usize] as usize..start[c as usize + 1] as usize];
-            assert!(members.contains(&(i as u32)));
+        assert_eq!(&items[start[0] as usize..start[1] as usize], &[10, 13]);
+        for (k, &p) in pos.iter().enumerate() {
+            let c = grid.cell(p);
+            let members = &items[start[c] as usize..start[c + 1] as usize];
+            assert!(members.contains(&(10 + k as u32)));
         }
         // y = 7 is above the grid: clipped into the top row.
-        assert_eq!(cell_of[4] as usize / 8, 7);
+        assert_eq!(grid.cell(pos[4]) / 8, 7);
+    }
+
+    #[test]
+    fn column_runs_split_at_the_seam_and_never_repeat_a_column() {
+        let grid = Grid::<f64>::new(10.0, -5.0, 5.0, 1.2, false, 100).unwrap();
+        let runs = |c0, c1| grid.column_runs(c0, c1);
+        assert_eq!(runs(2, 4).as_slice(), &[(2, 4)]);
+        assert_eq!(runs(-1, 1).as_slice(), &[(7, 7), (0, 1)]);
+        assert_eq!(runs(6, 8).as_slice(), &[(6, 7), (0, 0)]);
+        assert_eq!(runs(8, 10).as_slice(), &[(0, 2)]);
+        // Wider than the grid: every column once.
+        assert_eq!(runs(3, 20).as_slice(), &[(3, 7), (0, 2)]);
     }
 
     #[test]

@@ -2,12 +2,22 @@
 //! cell list, stored as a half list in compressed rows (row i holds the partners j > i of disc
 //! i), with one tangential-history slot per entry.
 //!
+//! The search relies on the free discs being stored in cell order (the rebuild sorts them so):
+//! the free discs of cell c are then the index range `free_start[c]..free_start[c + 1]`, the
+//! cells of one grid row are contiguous, and the partners j > i of free disc i among the free
+//! discs of a run of adjacent cells are one index range, clipped below at i + 1 (a cell of lower
+//! index holds only discs below i and clips to nothing). The 3 x 3 cells around a disc are so
+//! three rows of at most two ranges each (two when the columns wrap around the periodic seam),
+//! with no per-cell work. Wall discs (indices >= the free count, rigid, never sorted) have a cell
+//! list of their own and are listed in the rows of the free discs they are near; wall rows are
+//! empty (rigid walls do not interact with themselves). Within a row the free partners come
+//! first, grid row by grid row, then the wall partners.
+//!
 //! The list stays valid while no pair can have closed the skin: the simulation rebuilds it when
 //! twice the largest accumulated displacement plus the drift of the Lees-Edwards seam exceeds the
 //! skin. At a rebuild the history of every pair that is still listed is carried over from the old
 //! list (a touching pair is always still listed: it is within sigma < cutoff), so contacts keep
-//! their history across rebuilds, the periodic seam and the sliding seam alike. Pairs of two wall
-//! discs are never listed (rigid walls do not interact with themselves).
+//! their history across rebuilds, the periodic seam and the sliding seam alike.
 
 use super::boundary::Images;
 use super::cells::Grid;
@@ -26,69 +36,131 @@ pub(crate) struct Search<'g, R, I> {
     pub per_row: usize,
 }
 
+/// The cell lists the search walks: the free discs' (ranges of the cell-sorted discs) and the
+/// wall discs' (members listed).
+pub(crate) struct CellLists<'s> {
+    /// Free disc range of each cell (length cells + 1).
+    pub free_start: &'s [u32],
+    /// Wall disc members of each cell: `wall_items[wall_start[c]..wall_start[c + 1]]`.
+    pub wall_start: &'s [u32],
+    pub wall_items: &'s [u32],
+}
+
+/// One row's entries while it is filled.
+struct Row<'p> {
+    partner: &'p mut [u32],
+    begin: usize,
+    count: usize,
+    per_row: usize,
+    particle: usize,
+}
+
+impl Row<'_> {
+    #[inline(always)]
+    fn push(&mut self, j: u32) -> Result<(), CapacityError> {
+        if self.count - self.begin >= self.per_row {
+            return Err(CapacityError::Neighbours {
+                particle: self.particle,
+                capacity: self.per_row,
+            });
+        }
+        if let Some(slot) = self.partner.get_mut(self.count) {
+            *slot = j;
+        }
+        self.count += 1;
+        Ok(())
+    }
+}
+
 impl<R: Real, I: Images<R>> Search<'_, R, I> {
     /// Builds rows 0..pos.len() into `start` (length n + 1) and `partner`; returns the pair
-    /// count.
+    /// count. The free discs must be in cell order with `cells.free_start` their cell ranges.
     pub fn build(
         &self,
         pos: &[[R; 2]],
-        cell_items: &[u32],
-        cell_start: &[u32],
+        cells: &CellLists<'_>,
         start: &mut [u32],
         partner: &mut [u32],
     ) -> Result<usize, CapacityError> {
         let g = self.grid;
         let cutoff2 = self.cutoff * self.cutoff;
-        let mut count = 0usize;
+        let free = self.free.min(pos.len());
+        let mut row = Row {
+            partner,
+            begin: 0,
+            count: 0,
+            per_row: self.per_row,
+            particle: 0,
+        };
         start[0] = 0;
-        for (i, &[xi, yi]) in pos.iter().enumerate() {
-            let row_begin = count;
+        for (i, &[xi, yi]) in pos[..free].iter().enumerate() {
+            row.begin = row.count;
+            row.particle = i;
             let ry = g.row(yi) as i64;
+            let runs = g.column_runs(
+                g.column_index(xi - self.cutoff),
+                g.column_index(xi + self.cutoff),
+            );
+            let mut walls = [(0usize, 0usize); 6];
+            let mut wall_runs = 0;
             for d in -1i64..=1 {
                 let mut r = ry + d;
-                let mut shift = R::ZERO;
+                let mut row_runs = runs;
                 if r < 0 || r >= g.ny as i64 {
                     if !g.periodic_y {
                         continue;
                     }
-                    if r < 0 {
+                    let shift = if r < 0 {
                         r += g.ny as i64;
-                        shift = self.seam_offset;
+                        self.seam_offset
                     } else {
                         r -= g.ny as i64;
-                        shift = -self.seam_offset;
-                    }
+                        -self.seam_offset
+                    };
+                    let xs = xi + shift;
+                    row_runs = g.column_runs(
+                        g.column_index(xs - self.cutoff),
+                        g.column_index(xs + self.cutoff),
+                    );
                 }
-                let xs = xi + shift;
-                let c0 = g.column_index(xs - self.cutoff);
-                let c1 = g.column_index(xs + self.cutoff);
-                for c in c0..=c1 {
-                    let cell = r as usize * g.nx + g.wrap_column(c);
-                    let members =
-                        &cell_items[cell_start[cell] as usize..cell_start[cell + 1] as usize];
-                    for &j in members {
-                        let ju = j as usize;
-                        if ju <= i || (i >= self.free && ju >= self.free) {
-                            continue;
-                        }
-                        let [xj, yj] = pos[ju];
+                for &(a, b) in row_runs.as_slice() {
+                    let first = r as usize * g.nx + a;
+                    let last = r as usize * g.nx + b + 1;
+                    let lo = (cells.free_start[first] as usize).max(i + 1);
+                    let hi = cells.free_start[last] as usize;
+                    for (j, &[xj, yj]) in pos.iter().enumerate().take(hi).skip(lo) {
                         let (dx, dy, _) = self.images.image(xi - xj, yi - yj, R::ZERO);
                         if dx * dx + dy * dy < cutoff2 {
-                            if count - row_begin >= self.per_row {
-                                return Err(CapacityError::Neighbours {
-                                    particle: i,
-                                    capacity: self.per_row,
-                                });
-                            }
-                            partner[count] = j;
-                            count += 1;
+                            row.push(j as u32)?;
                         }
+                    }
+                    let w = (
+                        cells.wall_start[first] as usize,
+                        cells.wall_start[last] as usize,
+                    );
+                    if w.0 < w.1 {
+                        walls[wall_runs] = w;
+                        wall_runs += 1;
                     }
                 }
             }
-            start[i + 1] = count as u32;
+            for &(lo, hi) in &walls[..wall_runs] {
+                for &j in cells.wall_items.get(lo..hi).unwrap_or(&[]) {
+                    let Some(&[xj, yj]) = pos.get(j as usize) else {
+                        continue;
+                    };
+                    let (dx, dy, _) = self.images.image(xi - xj, yi - yj, R::ZERO);
+                    if dx * dx + dy * dy < cutoff2 {
+                        row.push(j)?;
+                    }
+                }
+            }
+            start[i + 1] = row.count as u32;
         }
-        Ok(count)
+        for s in start[free + 1..=pos.len()].iter_mut() {
+            *s = row.count as u32;
+        }
+        Ok(row.count)
     }
 }
 

@@ -16,7 +16,7 @@ use super::error::{InitError, SetupError, StepError};
 use super::forces::{sweep, Rows, Sweep};
 use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
-use super::neighbours::{carry_history, gather, ListRef, Search};
+use super::neighbours::{carry_history, gather, CellLists, ListRef, Search};
 use super::parallel::{build_incoming, gathered, DiscJob, Executor, PairJob, Parallel, MAX_JOBS};
 use super::params::ContactLaw;
 use super::scene::{Integrator, Scene};
@@ -411,33 +411,36 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let had_list = self.clock.list_valid;
         let new = 1 - self.clock.list as usize;
         let b = &mut self.b;
+        // The free discs cell by cell (`cell_items[..free]` lists them in the new order), and
+        // the wall discs' own cell list (they are not reordered) in `cell_items[free..]`.
+        let (free_items, wall_items) = b.cell_items[..n].split_at_mut(free);
+        let (free_cells, wall_cells) = b.cell_of[..n].split_at_mut(free);
+        let pos = &b.discs.pos[..n];
+        self.grid
+            .bin(&pos[..free], 0, free_cells, free_items, b.cell_start);
         self.grid.bin(
-            &b.discs.pos[..n],
-            &mut b.cell_of[..n],
-            &mut b.cell_items[..n],
-            b.cell_start,
+            &pos[free..],
+            free as u32,
+            wall_cells,
+            wall_items,
+            b.wall_start,
         );
-        // The new order: free discs cell by cell, wall discs where they are. `cell_of` is free
-        // after binning and holds it (new index k was old index order[k]).
+        // The new order (new index k was old index order[k]), kept in `cell_of` for the
+        // history hand-over: free discs in cell order, wall discs where they are.
         let order = &mut b.cell_of[..n];
-        let mut k = 0;
-        for &item in b.cell_items[..n].iter() {
-            if (item as usize) < free {
-                order[k] = item;
-                k += 1;
-            }
-        }
+        order[..free].copy_from_slice(&b.cell_items[..free]);
         for (w, o) in order.iter_mut().enumerate().skip(free) {
             *o = w as u32;
         }
         reorder::<R, M>(b, false, new, n, free);
-        invert_order(b, new, n);
-        for item in b.cell_items[..n].iter_mut() {
-            *item = b.partner[new][*item as usize];
-        }
         let (new_start, old_start) = split_pair(&mut b.row_start, new);
         let (new_partner, old_partner) = split_pair(&mut b.partner, new);
-        let (pos, items, starts) = (&b.discs.pos[..n], &b.cell_items[..n], &*b.cell_start);
+        let pos = &b.discs.pos[..n];
+        let cells = CellLists {
+            free_start: b.cell_start,
+            wall_start: b.wall_start,
+            wall_items: &b.cell_items[free..n],
+        };
         let (grid, per_row) = (&self.grid, self.per_row);
         let built = match self.scene.boundary {
             Boundary::Walls(_) => Search {
@@ -448,7 +451,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 free,
                 per_row,
             }
-            .build(pos, items, starts, new_start, new_partner),
+            .build(pos, &cells, new_start, new_partner),
             Boundary::LeesEdwards { .. } => Search {
                 grid,
                 images: le,
@@ -457,7 +460,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 free,
                 per_row,
             }
-            .build(pos, items, starts, new_start, new_partner),
+            .build(pos, &cells, new_start, new_partner),
         };
         if let Err(e) = built {
             // Undo the reordering: gather with the inverse order.

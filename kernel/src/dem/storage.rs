@@ -74,9 +74,9 @@ impl Capacity {
         let n = self.particles;
         let rot = if M::ROTATION { 1 } else { 0 };
         let reals = n * (TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) + rot * 2 * self.pairs();
-        // identity, cell of each particle, cell members, cell starts, two CSR row starts, two
-        // pair lists
-        let indices = 3 * n + (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
+        // identity, the rebuild's order, cell members, free and wall cell starts, two CSR row
+        // starts, two pair lists
+        let indices = 3 * n + 2 * (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
         StorageSize { reals, indices }
     }
 }
@@ -157,6 +157,7 @@ pub struct Buffers<'a, R> {
     pub(crate) cell_of: &'a mut [u32],
     pub(crate) cell_items: &'a mut [u32],
     pub(crate) cell_start: &'a mut [u32],
+    pub(crate) wall_start: &'a mut [u32],
     pub(crate) row_start: [&'a mut [u32]; 2],
     pub(crate) partner: [&'a mut [u32]; 2],
 }
@@ -215,6 +216,7 @@ impl<'a, R: Real> Buffers<'a, R> {
             cell_of: take(i, n),
             cell_items: take(i, n),
             cell_start: take(i, cap.cells + 1),
+            wall_start: take(i, cap.cells + 1),
             row_start: [take(i, n + 1), take(i, n + 1)],
             partner: [take(i, cap.pairs()), take(i, cap.pairs())],
         })
