@@ -24,6 +24,10 @@ pub struct BenchArgs {
     /// Initial temperature theta = <|c|^2>.
     #[arg(long, default_value_t = 1.0)]
     pub theta: f64,
+    /// Box side (sigma units); the disc count is scaled with the area to keep the thesis's
+    /// area fraction (5,000 discs at 180).
+    #[arg(long, default_value_t = 180.0)]
+    pub side: f64,
     /// Only this model (frictional or smooth).
     #[arg(long)]
     pub model: Option<String>,
@@ -59,7 +63,12 @@ fn one<M: Model>(args: &BenchArgs, integrator: Integrator, name: &str) -> Result
     let mut scene = Scene::<f64>::thesis();
     scene.integrator = integrator;
     scene.skin = args.skin;
-    let cap = Capacity::new(scene.discs(), 24, 200 * 200);
+    let scale = args.side / scene.width;
+    scene.particles = (scene.particles as f64 * scale * scale).round() as usize;
+    scene.width = args.side;
+    scene.height = args.side;
+    let cells = ((args.side + 20.0) * (args.side + 20.0)) as usize;
+    let cap = Capacity::new(scene.discs(), 24, cells);
     let size = cap.storage::<M>();
     let mut reals = vec![0.0; size.reals];
     let mut indices = vec![0; size.indices];

@@ -1,7 +1,7 @@
-//! The pair loop: the contact law over the neighbour list, accumulating forces and torques,
-//! updating each entry's tangential history, and finishing each free disc as soon as its force
-//! is final (module [`integrate`](super::integrate), "Fused with the pair loop"). One
-//! monomorphic loop per (boundary, model, scheme).
+//! The pair loop: the contact law over the neighbour list, accumulating forces and torques and
+//! updating each entry's tangential history, followed by the integrator's pass over the free
+//! discs (module [`integrate`](super::integrate), "Passes"). One monomorphic loop per
+//! (boundary, model, scheme).
 //!
 //! Summation order (pinned by the golden hashes): disc i's force is the contributions of rows
 //! k < i (as partner, in increasing k) accumulated from zero, plus the sum of its own row
@@ -87,10 +87,12 @@ pub(crate) struct Sweep<R> {
     pub max_d2: R,
 }
 
-/// Runs the pair loop over all n = pos.len() discs and finishes the `free` first ones with
-/// `update`; wall discs (index >= free) keep their accumulated force for the walls. `images`
-/// gives the minimum image at the current time, `wrap` puts moved discs back into the box (at
-/// the new time). Invariant (from the list build): partners are < n, rows lie inside `partner`.
+/// Runs the pair loop over the rows of the `free` first discs (wall discs' rows are empty: rigid
+/// walls do not interact with themselves) and then finishes the free discs with `update`;
+/// wall discs (index >= free) keep their accumulated force for the walls. `images` gives the
+/// minimum image at the current time, `wrap` puts moved discs back into the box (at the new
+/// time). Invariant (from the list build): partners are < n = pos.len(), rows lie inside
+/// `partner`.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     law: &ContactLaw<R>,
@@ -105,10 +107,14 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     let mut out = Sweep::<R>::default();
     let n = d.pos.len();
     let d = &mut d.cut(n, M::ROTATION);
-    for i in 0..n {
+    for i in 0..free.min(n) {
+        let (begin, end) = (rows.start[i] as usize, rows.start[i + 1] as usize);
+        if begin == end {
+            continue;
+        }
         let me = Disc::of::<M>(i, d.pos, d.vel, d.spin);
         let (mut fxi, mut fyi, mut ti) = (R::ZERO, R::ZERO, R::ZERO);
-        for p in rows.start[i] as usize..rows.start[i + 1] as usize {
+        for p in begin..end {
             let j = rows.partner[p] as usize;
             let other = Disc::of::<M>(j, d.pos, d.vel, d.spin);
             let history = rows.history.get_mut(p);
@@ -126,18 +132,11 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
             }
         }
         let [fx, fy] = d.force[i];
-        let f = [fx + fxi, fy + fyi];
-        let t = if M::ROTATION {
-            d.torque[i] + ti
-        } else {
-            R::ZERO
-        };
-        if i < free {
-            let moved = update.finish::<I, M>(i, f, t, d, wrap);
-            out.max_d2 = out.max_d2.max(moved);
-        } else {
-            d.force[i] = f;
+        d.force[i] = [fx + fxi, fy + fyi];
+        if M::ROTATION {
+            d.torque[i] += ti;
         }
     }
+    out.max_d2 = update.finish_all::<I, M>(d, free, wrap);
     out
 }

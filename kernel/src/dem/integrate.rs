@@ -20,15 +20,16 @@
 //! Positions and velocities are those of standard velocity Verlet; only the dashpot sees
 //! v(t) + dt a(t) (second order) instead of the half-step velocity (first order, as in LAMMPS).
 //!
-//! ## Fused with the pair loop
+//! ## Passes
 //!
-//! The pair loop visits the rows of the half neighbour list in index order, and row k only
-//! touches discs k and j > k. So when row i is done, disc i's force is final and no later row
-//! reads disc i: the loop finishes disc i right there (`Update::finish`), while its data are in
-//! cache, instead of in a second pass over all arrays. Each finish also stores the force as the
-//! "previous" force and zeroes the accumulator for the next step. Adams-Bashforth-2 is then one
-//! pass per step; velocity Verlet needs its drift (`vv_drift`) as a second pass, because the
-//! state between steps must be the physical x(t), v(t).
+//! The pair loop (module [`forces`](super::forces)) accumulates every disc's total force and
+//! torque; the integrator then finishes all free discs in one pass over the arrays
+//! ([`Update::finish_all`]: zipped slices, no bounds checks, the rotational arrays in a pass of
+//! their own), storing each force as the "previous" force and zeroing the accumulators for the
+//! next step. The parallel step finishes disc by disc ([`Update::finish`]) with the same
+//! per-disc arithmetic, so both give the same bits. Velocity Verlet also needs its drift
+//! (`vv_drift`) before the pair loop, because the state between steps must be the physical
+//! x(t), v(t).
 
 use super::boundary::Images;
 use super::model::Model;
@@ -99,10 +100,27 @@ impl<'s, R> Discs<'s, R> {
     }
 }
 
-/// What the fused loop does with a disc whose force is final.
+/// What the integrator does with a disc whose total force is known.
 pub(crate) trait Update<R: Real>: Copy {
-    /// Finishes free disc i with its total force f and torque t; moves it (wrapping with
-    /// `wrap`) if the scheme does, and returns its squared displacement.
+    /// The translational update of one free disc with total force `f`: moves it (wrapping with
+    /// `wrap`) if the scheme does, stores `f` as the previous force `f_prev`, zeroes the
+    /// accumulator `acc`, and returns its squared displacement.
+    fn translate<W: Images<R>>(
+        &self,
+        pos: &mut [R; 2],
+        vel: &mut [R; 2],
+        f: [R; 2],
+        acc: &mut [R; 2],
+        f_prev: &mut [R; 2],
+        wrap: &W,
+    ) -> R;
+
+    /// The rotational update of one free disc with total torque `t` (the same bookkeeping).
+    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R);
+
+    /// Finishes free disc i with its total force f and torque t; returns its squared
+    /// displacement.
+    #[inline(always)]
     fn finish<W: Images<R>, M: Model>(
         &self,
         i: usize,
@@ -110,17 +128,50 @@ pub(crate) trait Update<R: Real>: Copy {
         t: R,
         d: &mut Discs<'_, R>,
         wrap: &W,
-    ) -> R;
-}
+    ) -> R {
+        let moved = self.translate(
+            &mut d.pos[i],
+            &mut d.vel[i],
+            f,
+            &mut d.force[i],
+            &mut d.force_prev[i],
+            wrap,
+        );
+        if M::ROTATION {
+            self.rotate(&mut d.spin[i], t, &mut d.torque[i], &mut d.torque_prev[i]);
+        }
+        moved
+    }
 
-/// Stores the force of disc i as the previous force and zeroes the accumulators.
-#[inline(always)]
-fn retire<R: Real, M: Model>(i: usize, f: [R; 2], t: R, d: &mut Discs<'_, R>) {
-    d.force_prev[i] = f;
-    d.force[i] = [R::ZERO; 2];
-    if M::ROTATION {
-        d.torque_prev[i] = t;
-        d.torque[i] = R::ZERO;
+    /// Finishes the free discs 0..free with the totals in the accumulators; returns the
+    /// largest squared displacement.
+    #[inline(always)]
+    fn finish_all<W: Images<R>, M: Model>(&self, d: &mut Discs<'_, R>, free: usize, wrap: &W) -> R {
+        let free = free.min(d.pos.len());
+        let d = d.cut(free, M::ROTATION);
+        let mut max_d2 = R::ZERO;
+        for (((pos, vel), acc), f_prev) in d
+            .pos
+            .iter_mut()
+            .zip(d.vel.iter_mut())
+            .zip(d.force.iter_mut())
+            .zip(d.force_prev.iter_mut())
+        {
+            let f = *acc;
+            max_d2 = max_d2.max(self.translate(pos, vel, f, acc, f_prev, wrap));
+        }
+        if M::ROTATION {
+            for ((spin, acc), t_prev) in d
+                .spin
+                .iter_mut()
+                .zip(d.torque.iter_mut())
+                .zip(d.torque_prev.iter_mut())
+            {
+                let t = *acc;
+                self.rotate(spin, t, acc, t_prev);
+            }
+        }
+        max_d2
     }
 }
 
@@ -137,28 +188,34 @@ pub(crate) struct AdamsBashforth2<R> {
 
 impl<R: Real> Update<R> for AdamsBashforth2<R> {
     #[inline(always)]
-    fn finish<W: Images<R>, M: Model>(
+    fn translate<W: Images<R>>(
         &self,
-        i: usize,
+        pos: &mut [R; 2],
+        vel: &mut [R; 2],
         f: [R; 2],
-        t: R,
-        d: &mut Discs<'_, R>,
+        acc: &mut [R; 2],
+        f_prev: &mut [R; 2],
         wrap: &W,
     ) -> R {
-        let ([vx, vy], [px, py]) = (d.vel[i], d.force_prev[i]);
+        let ([vx, vy], [px, py]) = (*vel, *f_prev);
         let vx_new = vx + self.c_new * f[0] - self.c_old * px;
         let vy_new = vy + self.c_new * f[1] - self.c_old * py;
         let dx = self.half_dt * (vx + vx_new);
         let dy = self.half_dt * (vy + vy_new);
-        let [x, y] = d.pos[i];
+        let [x, y] = *pos;
         let (x, y, vx) = wrap.wrap(x + dx, y + dy, vx_new);
-        d.pos[i] = [x, y];
-        d.vel[i] = [vx, vy_new];
-        if M::ROTATION {
-            d.spin[i] += self.ci_new * t - self.ci_old * d.torque_prev[i];
-        }
-        retire::<R, M>(i, f, t, d);
+        *pos = [x, y];
+        *vel = [vx, vy_new];
+        *f_prev = f;
+        *acc = [R::ZERO; 2];
         dx * dx + dy * dy
+    }
+
+    #[inline(always)]
+    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
+        *spin += self.ci_new * t - self.ci_old * *t_prev;
+        *t_prev = t;
+        *acc = R::ZERO;
     }
 }
 
@@ -171,21 +228,27 @@ pub(crate) struct VerletCorrect<R> {
 
 impl<R: Real> Update<R> for VerletCorrect<R> {
     #[inline(always)]
-    fn finish<W: Images<R>, M: Model>(
+    fn translate<W: Images<R>>(
         &self,
-        i: usize,
+        _: &mut [R; 2],
+        vel: &mut [R; 2],
         f: [R; 2],
-        t: R,
-        d: &mut Discs<'_, R>,
+        acc: &mut [R; 2],
+        f_prev: &mut [R; 2],
         _: &W,
     ) -> R {
-        let ([vx, vy], [px, py]) = (d.vel[i], d.force_prev[i]);
-        d.vel[i] = [vx + self.c * (f[0] - px), vy + self.c * (f[1] - py)];
-        if M::ROTATION {
-            d.spin[i] += self.ci * (t - d.torque_prev[i]);
-        }
-        retire::<R, M>(i, f, t, d);
+        let ([vx, vy], [px, py]) = (*vel, *f_prev);
+        *vel = [vx + self.c * (f[0] - px), vy + self.c * (f[1] - py)];
+        *f_prev = f;
+        *acc = [R::ZERO; 2];
         R::ZERO
+    }
+
+    #[inline(always)]
+    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
+        *spin += self.ci * (t - *t_prev);
+        *t_prev = t;
+        *acc = R::ZERO;
     }
 }
 
@@ -195,16 +258,24 @@ pub(crate) struct StoreForce;
 
 impl<R: Real> Update<R> for StoreForce {
     #[inline(always)]
-    fn finish<W: Images<R>, M: Model>(
+    fn translate<W: Images<R>>(
         &self,
-        i: usize,
+        _: &mut [R; 2],
+        _: &mut [R; 2],
         f: [R; 2],
-        t: R,
-        d: &mut Discs<'_, R>,
+        acc: &mut [R; 2],
+        f_prev: &mut [R; 2],
         _: &W,
     ) -> R {
-        retire::<R, M>(i, f, t, d);
+        *f_prev = f;
+        *acc = [R::ZERO; 2];
         R::ZERO
+    }
+
+    #[inline(always)]
+    fn rotate(&self, _: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
+        *t_prev = t;
+        *acc = R::ZERO;
     }
 }
 
