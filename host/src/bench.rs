@@ -34,7 +34,7 @@ pub struct BenchArgs {
     /// Only this integrator (ab2 or vv).
     #[arg(long)]
     pub integrator: Option<String>,
-    /// Worker threads for the force computation (0: the fused single-threaded loop; any
+    /// Worker threads for the force computation (0: the serial step; any
     /// number >= 1 gives bit-identical results, and equal to 0's).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,

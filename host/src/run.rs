@@ -66,7 +66,7 @@ pub struct RunArgs {
     /// Overwrite the results of a previous run in the folder.
     #[arg(long)]
     pub force: bool,
-    /// Force-computation threads. 1 runs the kernel's fused single-threaded loop; more run its
+    /// Force-computation threads. 1 runs the kernel's serial step; more run its
     /// parallel step on a thread pool. The results are bit-identical for any number (the same
     /// forces summed in the same order), so this changes only the speed.
     #[arg(long, value_name = "N", default_value_t = 1)]
@@ -354,7 +354,7 @@ fn step_error(r: &Resolved, e: StepError, time: f64) -> anyhow::Error {
     anyhow!("the run stopped at t = {time:.4}: {e}; {hint}")
 }
 
-/// The run loop for model `M`, its forces on `threads` threads (1: the fused serial loop),
+/// The run loop for model `M`, its forces on `threads` threads (1: the serial step),
 /// from a fresh start or from the checkpoint `resume`; ends by writing a checkpoint.
 pub fn simulate<M: Model>(
     r: &Resolved,

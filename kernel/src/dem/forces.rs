@@ -22,6 +22,14 @@ pub(crate) struct Rows<'s, R> {
     pub history: &'s mut [R],
 }
 
+/// Read access to the discs' kinematics (spin empty for non-rotating models).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Kinematics<'s, R> {
+    pub pos: &'s [[R; 2]],
+    pub vel: &'s [[R; 2]],
+    pub spin: &'s [R],
+}
+
 /// One disc's position, velocity and spin (zero for non-rotating models).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Disc<R> {
@@ -30,45 +38,55 @@ pub(crate) struct Disc<R> {
     pub spin: R,
 }
 
-impl<R: Real> Disc<R> {
+impl<R: Real> Kinematics<'_, R> {
+    /// The velocity and spin of disc i (spin zero for non-rotating models).
     #[inline(always)]
-    pub fn of<M: Model>(i: usize, pos: &[[R; 2]], vel: &[[R; 2]], spin: &[R]) -> Self {
-        Self {
-            pos: pos[i],
-            vel: vel[i],
-            spin: if M::ROTATION { spin[i] } else { R::ZERO },
+    fn motion<M: Model>(&self, i: usize) -> ([R; 2], R) {
+        let spin = if M::ROTATION { self.spin[i] } else { R::ZERO };
+        (self.vel[i], spin)
+    }
+
+    /// Disc i.
+    #[inline(always)]
+    pub fn disc<M: Model>(&self, i: usize) -> Disc<R> {
+        let (vel, spin) = self.motion::<M>(i);
+        Disc {
+            pos: self.pos[i],
+            vel,
+            spin,
         }
     }
 }
 
-/// The contact of a listed pair (i = `me`, j = `other`) with its history entry (`None` for
-/// non-rotating models): `None` if they do not touch, and then a stale history is dropped.
+/// The contact of a listed pair (i = `me`, j) with its history entry (`None` for non-rotating
+/// models): `None` if they do not touch, and then the history is reset. Only the positions are
+/// read unless the pair touches (most listed pairs do not).
 #[inline(always)]
 pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
     law: &ContactLaw<R>,
     images: &I,
     dt: R,
     me: &Disc<R>,
-    other: &Disc<R>,
+    j: usize,
+    discs: &Kinematics<'_, R>,
     history: Option<&mut R>,
 ) -> Option<ContactForce<R>> {
     let d2 = law.params().diameter * law.params().diameter;
-    let (dx, dy, dvx_image) =
-        images.image(me.pos[0] - other.pos[0], me.pos[1] - other.pos[1], R::ZERO);
+    let [xj, yj] = discs.pos[j];
+    let (dx, dy, dvx_image) = images.image(me.pos[0] - xj, me.pos[1] - yj, R::ZERO);
     if !(dx * dx + dy * dy < d2) {
         if let Some(h) = history {
-            if *h != R::ZERO {
-                *h = R::ZERO;
-            }
+            *h = R::ZERO;
         }
         return None;
     }
+    let ([vxj, vyj], spin_j) = discs.motion::<M>(j);
     let k = PairKinematics {
         dx,
         dy,
-        dvx: me.vel[0] - other.vel[0] + dvx_image,
-        dvy: me.vel[1] - other.vel[1],
-        spin_sum: me.spin + other.spin,
+        dvx: me.vel[0] - vxj + dvx_image,
+        dvy: me.vel[1] - vyj,
+        spin_sum: me.spin + spin_j,
     };
     let u_t = history.as_deref().copied().unwrap_or(R::ZERO);
     let c = contact::<R, M>(law, &k, u_t, dt)?;
@@ -112,13 +130,17 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
         if begin == end {
             continue;
         }
-        let me = Disc::of::<M>(i, d.pos, d.vel, d.spin);
+        let discs = Kinematics {
+            pos: &*d.pos,
+            vel: &*d.vel,
+            spin: &*d.spin,
+        };
+        let me = discs.disc::<M>(i);
         let (mut fxi, mut fyi, mut ti) = (R::ZERO, R::ZERO, R::ZERO);
         for p in begin..end {
             let j = rows.partner[p] as usize;
-            let other = Disc::of::<M>(j, d.pos, d.vel, d.spin);
             let history = rows.history.get_mut(p);
-            if let Some(c) = pair_contact::<R, I, M>(law, images, dt, &me, &other, history) {
+            if let Some(c) = pair_contact::<R, I, M>(law, images, dt, &me, j, &discs, history) {
                 out.touching += 1;
                 fxi += c.fx;
                 fyi += c.fy;

@@ -17,7 +17,7 @@
 //! O(pairs)) whenever the neighbour list is.
 
 use super::boundary::Images;
-use super::forces::{pair_contact, Disc};
+use super::forces::{pair_contact, Kinematics};
 use super::integrate::{Discs, Update};
 use super::model::Model;
 use super::params::ContactLaw;
@@ -158,10 +158,14 @@ pub(crate) struct PairJob<'s, R, I, M> {
 impl<R: Real, I: Images<R> + Send, M: Model> Job for PairJob<'_, R, I, M> {
     fn run(&mut self) {
         for i in self.rows.clone() {
-            let me = Disc::of::<M>(i, self.pos, self.vel, self.spin);
+            let discs = Kinematics {
+                pos: self.pos,
+                vel: self.vel,
+                spin: self.spin,
+            };
+            let me = discs.disc::<M>(i);
             for p in self.start[i] as usize..self.start[i + 1] as usize {
                 let j = self.partner[p] as usize;
-                let other = Disc::of::<M>(j, self.pos, self.vel, self.spin);
                 let local = p - self.first;
                 let history = self.history.get_mut(local);
                 let force = match pair_contact::<R, I, M>(
@@ -169,7 +173,8 @@ impl<R: Real, I: Images<R> + Send, M: Model> Job for PairJob<'_, R, I, M> {
                     &self.images,
                     self.dt,
                     &me,
-                    &other,
+                    j,
+                    &discs,
                     history,
                 ) {
                     Some(c) => {

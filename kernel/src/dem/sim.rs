@@ -551,7 +551,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(())
     }
 
-    /// Runs the fused pair loop with `update` (module [`integrate`]); the walls' F_ex are then
+    /// Runs the pair loop and then `update` (module [`integrate`]); the walls' F_ex are then
     /// summed from their discs, whose accumulators are cleared. Discs that move are wrapped with
     /// the seam offset `wrap_offset` (that of the new time).
     fn run_sweep<U: Update<R>>(&mut self, update: U, wrap_offset: R) -> Sweep<R> {
@@ -785,7 +785,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(())
     }
 
-    /// Thesis scheme (2.39)-(2.40), one fused pass: forces at t, then velocities and positions.
+    /// Thesis scheme (2.39)-(2.40): forces at t, then velocities and positions.
     fn step_ab2<G: Engine<R, M>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
         let rebuilt = self.ensure_list()?;
         let (dt, m, i) = (self.scene.dt, self.scene.mass, self.scene.inertia);
@@ -830,7 +830,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     }
 
     /// Velocity Verlet with the predicted velocity (module [`integrate`]): a drift pass, then
-    /// the fused pair loop with the velocity correction.
+    /// the pair loop and the velocity correction.
     fn step_vv<G: Engine<R, M>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
         let mut rebuilt = false;
         if !self.clock.forces_valid {
@@ -901,7 +901,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     }
 }
 
-/// How a step computes its forces: the fused serial loop, or the two parallel phases.
+/// How a step computes its forces: the serial loop, or the two parallel phases.
 trait Engine<R: Real, M: Model> {
     fn sweep<U: Update<R> + Send>(
         &mut self,
