@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 /// The first bytes of every checkpoint file.
 const MAGIC: [u8; 8] = *b"GRSHCKPT";
 /// The format version this build writes and reads.
-pub const VERSION: u32 = 2;
+pub const VERSION: u32 = 3;
 
 /// A saved simulation.
 #[derive(Debug, Serialize, Deserialize, PartialEq)]

@@ -3,9 +3,11 @@
 //! discs (module [`integrate`](super::integrate), "Passes"). One monomorphic loop per
 //! (boundary, model, scheme).
 //!
-//! Summation order (pinned by the golden hashes): disc i's force is the contributions of rows
-//! k < i (as partner, in increasing k) accumulated from zero, plus the sum of its own row
-//! accumulated from zero in row order.
+//! The loop runs over the list's entries in order, flat (each entry knows its row, `owner`), so
+//! that the rows' varying lengths cost no branches. Summation order (pinned by the golden hashes):
+//! every disc's force and torque are accumulated from zero in list order, each entry (i, j)
+//! adding its force to i and subtracting it from j; since j > i, disc i first receives the
+//! entries of rows k < i (as partner) and then those of its own row.
 
 use super::boundary::Images;
 use super::contact::{contact, ContactForce, PairKinematics};
@@ -14,9 +16,9 @@ use super::model::Model;
 use super::params::ContactLaw;
 use crate::Real;
 
-/// The neighbour list the loop walks.
+/// The neighbour list the loop walks: entry p is the pair (owner[p], partner[p]).
 pub(crate) struct Rows<'s, R> {
-    pub start: &'s [u32],
+    pub owner: &'s [u32],
     pub partner: &'s [u32],
     /// One tangential history per entry (empty for non-rotating models).
     pub history: &'s mut [R],
@@ -30,14 +32,6 @@ pub(crate) struct Kinematics<'s, R> {
     pub spin: &'s [R],
 }
 
-/// One disc's position, velocity and spin (zero for non-rotating models).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Disc<R> {
-    pub pos: [R; 2],
-    pub vel: [R; 2],
-    pub spin: R,
-}
-
 impl<R: Real> Kinematics<'_, R> {
     /// The velocity and spin of disc i (spin zero for non-rotating models).
     #[inline(always)]
@@ -45,48 +39,38 @@ impl<R: Real> Kinematics<'_, R> {
         let spin = if M::ROTATION { self.spin[i] } else { R::ZERO };
         (self.vel[i], spin)
     }
-
-    /// Disc i.
-    #[inline(always)]
-    pub fn disc<M: Model>(&self, i: usize) -> Disc<R> {
-        let (vel, spin) = self.motion::<M>(i);
-        Disc {
-            pos: self.pos[i],
-            vel,
-            spin,
-        }
-    }
 }
 
-/// The contact of a listed pair (i = `me`, j) with its history entry (`None` for non-rotating
-/// models): `None` if they do not touch, and then the history is reset. Only the positions are
-/// read unless the pair touches (most listed pairs do not).
+/// The contact of a listed pair (i, j) with its history entry (`None` for non-rotating models):
+/// `None` if they do not touch, and then the history is reset. Only the positions are read
+/// unless the pair touches (most listed pairs do not).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
     law: &ContactLaw<R>,
     images: &I,
     dt: R,
-    me: &Disc<R>,
+    i: usize,
     j: usize,
     discs: &Kinematics<'_, R>,
     history: Option<&mut R>,
 ) -> Option<ContactForce<R>> {
     let d2 = law.params().diameter * law.params().diameter;
-    let [xj, yj] = discs.pos[j];
-    let (dx, dy, dvx_image) = images.image(me.pos[0] - xj, me.pos[1] - yj, R::ZERO);
+    let ([xi, yi], [xj, yj]) = (discs.pos[i], discs.pos[j]);
+    let (dx, dy, dvx_image) = images.image(xi - xj, yi - yj, R::ZERO);
     if !(dx * dx + dy * dy < d2) {
         if let Some(h) = history {
             *h = R::ZERO;
         }
         return None;
     }
-    let ([vxj, vyj], spin_j) = discs.motion::<M>(j);
+    let (([vxi, vyi], spin_i), ([vxj, vyj], spin_j)) = (discs.motion::<M>(i), discs.motion::<M>(j));
     let k = PairKinematics {
         dx,
         dy,
-        dvx: me.vel[0] - vxj + dvx_image,
-        dvy: me.vel[1] - vyj,
-        spin_sum: me.spin + spin_j,
+        dvx: vxi - vxj + dvx_image,
+        dvy: vyi - vyj,
+        spin_sum: spin_i + spin_j,
     };
     let u_t = history.as_deref().copied().unwrap_or(R::ZERO);
     let c = contact::<R, M>(law, &k, u_t, dt)?;
@@ -105,12 +89,11 @@ pub(crate) struct Sweep<R> {
     pub max_d2: R,
 }
 
-/// Runs the pair loop over the rows of the `free` first discs (wall discs' rows are empty: rigid
-/// walls do not interact with themselves) and then finishes the free discs with `update`;
+/// Runs the pair loop over the list's entries and then finishes the free discs with `update`;
 /// wall discs (index >= free) keep their accumulated force for the walls. `images` gives the
 /// minimum image at the current time, `wrap` puts moved discs back into the box (at the new
-/// time). Invariant (from the list build): partners are < n = pos.len(), rows lie inside
-/// `partner`.
+/// time). Invariant (from the list build): owners and partners are < n = pos.len(), and
+/// `owner`, `partner` (and for rotating models `history`) have the same length.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     law: &ContactLaw<R>,
@@ -125,38 +108,34 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     let mut out = Sweep::<R>::default();
     let n = d.pos.len();
     let d = &mut d.cut(n, M::ROTATION);
-    for i in 0..free.min(n) {
-        let (begin, end) = (rows.start[i] as usize, rows.start[i + 1] as usize);
-        if begin == end {
-            continue;
-        }
-        let discs = Kinematics {
-            pos: &*d.pos,
-            vel: &*d.vel,
-            spin: &*d.spin,
-        };
-        let me = discs.disc::<M>(i);
-        let (mut fxi, mut fyi, mut ti) = (R::ZERO, R::ZERO, R::ZERO);
-        for p in begin..end {
-            let j = rows.partner[p] as usize;
-            let history = rows.history.get_mut(p);
-            if let Some(c) = pair_contact::<R, I, M>(law, images, dt, &me, j, &discs, history) {
-                out.touching += 1;
-                fxi += c.fx;
-                fyi += c.fy;
-                let fj = &mut d.force[j];
-                fj[0] -= c.fx;
-                fj[1] -= c.fy;
-                if M::ROTATION {
-                    ti += c.torque;
-                    d.torque[j] += c.torque;
-                }
+    let discs = Kinematics {
+        pos: &*d.pos,
+        vel: &*d.vel,
+        spin: &*d.spin,
+    };
+    let (force, torque) = (&mut *d.force, &mut *d.torque);
+    let mut entry = |i: u32, j: u32, history: Option<&mut R>| {
+        let (i, j) = (i as usize, j as usize);
+        if let Some(c) = pair_contact::<R, I, M>(law, images, dt, i, j, &discs, history) {
+            out.touching += 1;
+            let [fxi, fyi] = force[i];
+            force[i] = [fxi + c.fx, fyi + c.fy];
+            let [fxj, fyj] = force[j];
+            force[j] = [fxj - c.fx, fyj - c.fy];
+            if M::ROTATION {
+                torque[i] += c.torque;
+                torque[j] += c.torque;
             }
         }
-        let [fx, fy] = d.force[i];
-        d.force[i] = [fx + fxi, fy + fyi];
-        if M::ROTATION {
-            d.torque[i] += ti;
+    };
+    let pairs = rows.owner.iter().zip(rows.partner);
+    if M::ROTATION {
+        for ((&i, &j), h) in pairs.zip(rows.history.iter_mut()) {
+            entry(i, j, Some(h));
+        }
+    } else {
+        for (&i, &j) in pairs {
+            entry(i, j, None);
         }
     }
     out.max_d2 = update.finish_all::<I, M>(d, free, wrap);

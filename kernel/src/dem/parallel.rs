@@ -163,7 +163,6 @@ impl<R: Real, I: Images<R> + Send, M: Model> Job for PairJob<'_, R, I, M> {
                 vel: self.vel,
                 spin: self.spin,
             };
-            let me = discs.disc::<M>(i);
             for p in self.start[i] as usize..self.start[i + 1] as usize {
                 let j = self.partner[p] as usize;
                 let local = p - self.first;
@@ -172,7 +171,7 @@ impl<R: Real, I: Images<R> + Send, M: Model> Job for PairJob<'_, R, I, M> {
                     self.law,
                     &self.images,
                     self.dt,
-                    &me,
+                    i,
                     j,
                     &discs,
                     history,
@@ -205,7 +204,9 @@ pub(crate) struct DiscJob<'s, R, U, W, M> {
     pub model: core::marker::PhantomData<M>,
 }
 
-/// A disc's total force and torque from the per-pair forces, in the serial loop's order.
+/// A disc's total force and torque from the per-pair forces, in the serial loop's order: from
+/// zero, the entries of rows k < i (as partner, subtracted) and then those of its own row
+/// (added), in list order.
 #[inline(always)]
 pub(crate) fn gathered<R: Real>(
     i: usize,
@@ -214,20 +215,19 @@ pub(crate) fn gathered<R: Real>(
     in_pair: &[u32],
     pair_force: &[[R; 3]],
 ) -> ([R; 2], R) {
-    let (mut ax, mut ay, mut at) = (R::ZERO, R::ZERO, R::ZERO);
+    let (mut fx, mut fy, mut t) = (R::ZERO, R::ZERO, R::ZERO);
     for &p in &in_pair[in_start[i] as usize..in_start[i + 1] as usize] {
-        let [fx, fy, t] = pair_force[p as usize];
-        ax -= fx;
-        ay -= fy;
-        at += t;
+        let [px, py, pt] = pair_force[p as usize];
+        fx -= px;
+        fy -= py;
+        t += pt;
     }
-    let (mut rx, mut ry, mut rt) = (R::ZERO, R::ZERO, R::ZERO);
-    for &[fx, fy, t] in &pair_force[start[i] as usize..start[i + 1] as usize] {
-        rx += fx;
-        ry += fy;
-        rt += t;
+    for &[px, py, pt] in &pair_force[start[i] as usize..start[i + 1] as usize] {
+        fx += px;
+        fy += py;
+        t += pt;
     }
-    ([ax + rx, ay + ry], at + rt)
+    ([fx, fy], t)
 }
 
 impl<R: Real, U: Update<R> + Send, W: Images<R> + Send, M: Model> Job for DiscJob<'_, R, U, W, M> {

@@ -488,6 +488,10 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 new_hist[..pairs].fill(R::ZERO);
             }
         }
+        // The row of every entry, for the flat pair loop.
+        for (i, row) in new_start[..=n].windows(2).enumerate() {
+            b.owner[row[0] as usize..row[1] as usize].fill(i as u32);
+        }
         self.clock.list = new as u8;
         self.clock.list_valid = true;
         self.clock.displacement = R::ZERO;
@@ -561,7 +565,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         let (periodic, le) = (self.periodic_x(), self.le_images());
         let b = &mut self.b;
         let rows = Rows {
-            start: &b.row_start[l][..=n],
+            owner: &b.owner[..pairs],
             partner: &b.partner[l][..pairs],
             history: if M::ROTATION {
                 &mut b.history[l][..pairs]

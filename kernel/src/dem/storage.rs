@@ -75,8 +75,8 @@ impl Capacity {
         let rot = if M::ROTATION { 1 } else { 0 };
         let reals = n * (TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) + rot * 2 * self.pairs();
         // identity, the rebuild's order, cell members, free and wall cell starts, two CSR row
-        // starts, two pair lists
-        let indices = 3 * n + 2 * (self.cells + 1) + 2 * (n + 1) + 2 * self.pairs();
+        // starts, two pair lists, the current list's row of each entry
+        let indices = 3 * n + 2 * (self.cells + 1) + 2 * (n + 1) + 3 * self.pairs();
         StorageSize { reals, indices }
     }
 }
@@ -160,6 +160,8 @@ pub struct Buffers<'a, R> {
     pub(crate) wall_start: &'a mut [u32],
     pub(crate) row_start: [&'a mut [u32]; 2],
     pub(crate) partner: [&'a mut [u32]; 2],
+    /// The row (first disc) of each entry of the current list.
+    pub(crate) owner: &'a mut [u32],
 }
 
 fn take<'a, T>(rest: &mut &'a mut [T], n: usize) -> &'a mut [T] {
@@ -219,6 +221,7 @@ impl<'a, R: Real> Buffers<'a, R> {
             wall_start: take(i, cap.cells + 1),
             row_start: [take(i, n + 1), take(i, n + 1)],
             partner: [take(i, cap.pairs()), take(i, cap.pairs())],
+            owner: take(i, cap.pairs()),
         })
     }
 }
