@@ -22,11 +22,11 @@
 //!
 //! ## Passes
 //!
-//! The pair loop (module [`forces`](super::forces)) accumulates every disc's total force and
+//! The pair loop (module `forces`) accumulates every disc's total force and
 //! torque; the integrator then finishes all free discs in one pass over the arrays
-//! ([`Update::finish_all`]: zipped slices, no bounds checks, the rotational arrays in a pass of
+//! (`Update::finish_all`: zipped slices, no bounds checks, the rotational arrays in a pass of
 //! their own), storing each force as the "previous" force and zeroing the accumulators for the
-//! next step. The parallel step finishes disc by disc ([`Update::finish`]) with the same
+//! next step. The parallel step finishes disc by disc (`Update::finish`) with the same
 //! per-disc arithmetic, so both give the same bits. Velocity Verlet also needs its drift
 //! (`vv_drift`) before the pair loop, because the state between steps must be the physical
 //! x(t), v(t).
