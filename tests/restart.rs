@@ -49,3 +49,71 @@ fn a_resumed_run_is_bit_identical_to_a_straight_one() {
         assert_eq!(state_hash(&sim), straight, "{integrator:?}");
     }
 }
+
+/// A checkpoint's buffers come from a file: whatever they hold, `resume` and the steps after it
+/// return errors and never panic (the kernel checks everything its loops index with, and
+/// rebuilds the derived entry owners). Each trial corrupts one index of a valid checkpoint and
+/// runs 40 steps; a rejected one must say why.
+#[test]
+fn corrupted_checkpoints_are_refused_or_harmless_never_a_panic() {
+    let scene = scene(Integrator::AdamsBashforth2);
+    let mut st = storage_for::<Frictional>(&scene, 16);
+    let clock = {
+        let mut sim =
+            Sim::<f64, Frictional>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
+        sim.randomize(&mut Rng::new(5), 2.0).unwrap();
+        sim.run(300).unwrap();
+        *sim.clock()
+    };
+    let n = scene.discs() as u32;
+    let mut rng = Rng::new(99);
+    let (mut refused, mut ran) = (0, 0);
+    for trial in 0..400 {
+        let (mut reals, mut indices) = (st.reals.clone(), st.indices.clone());
+        // Half the trials anywhere, half in the parts the loops index with: the identities,
+        // the row starts and the heads of the two pair lists (the index buffer's layout, in the
+        // order `storage::Buffers::carve` takes it: identities, order, cell members (n each),
+        // free and wall cell starts (cells + 1 each), two row starts (n + 1 each), two pair
+        // lists and the owners (pairs each)).
+        let (nn, cells, pairs) = (n as usize, st.cap.cells + 1, st.cap.pairs());
+        let rows = 3 * nn + 2 * cells;
+        let regions = [
+            (0, nn),
+            (rows, 2 * (nn + 1)),
+            (rows + 2 * (nn + 1), 600),
+            (rows + 2 * (nn + 1) + pairs, 600),
+        ];
+        let k = if trial % 2 == 0 {
+            (rng.next_u64() % indices.len() as u64) as usize
+        } else {
+            let (at, len) = regions[(trial / 2) % 4];
+            at + (rng.next_u64() % len as u64) as usize
+        };
+        indices[k] = match trial % 5 {
+            0 => u32::MAX,
+            1 => n,
+            2 => n - 1,
+            3 => 0,
+            _ => (rng.next_u64() % (2 * n as u64)) as u32,
+        };
+        match Sim::<f64, Frictional>::resume(&scene, &st.cap, &mut reals, &mut indices, clock) {
+            Ok(mut sim) => {
+                let _ = sim.run(40);
+                ran += 1;
+            }
+            Err(e) => {
+                assert!(e.to_string().contains("checkpoint"), "{e}");
+                refused += 1;
+            }
+        }
+    }
+    // The checks did catch something, and most corruptions (scratch, spare capacity) are
+    // harmless.
+    assert!(refused > 10 && ran > 100, "refused {refused}, ran {ran}");
+    // A duplicated identity (the identities are the buffer's first n indices).
+    let (mut reals, mut indices) = (st.reals.clone(), st.indices.clone());
+    indices[0] = indices[1];
+    let err = Sim::<f64, Frictional>::resume(&scene, &st.cap, &mut reals, &mut indices, clock)
+        .unwrap_err();
+    assert!(err.to_string().contains("identities"), "{err}");
+}

@@ -15,8 +15,12 @@ pub enum SetupError {
     BoxTooSmall,
     /// dt does not resolve the contact: it must be below t_c / 10 (t_c = pi / b, (3.25)).
     StepTooLarge,
-    /// A checkpoint's clock does not describe a state of these buffers.
-    BadCheckpoint,
+    /// A checkpoint's clock and buffers do not describe a state of this scene; `what` says
+    /// which part is inconsistent.
+    BadCheckpoint {
+        /// The inconsistent part.
+        what: &'static str,
+    },
 }
 
 impl From<ParamError> for SetupError {
@@ -44,7 +48,7 @@ impl core::fmt::Display for SetupError {
                 f,
                 "dt does not resolve the contact: it must be below a tenth of the contact time"
             ),
-            Self::BadCheckpoint => write!(f, "the checkpoint's clock does not match its buffers"),
+            Self::BadCheckpoint { what } => write!(f, "inconsistent checkpoint: {what}"),
         }
     }
 }

@@ -125,10 +125,55 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     ) -> Result<Self, SetupError> {
         let (law, grid) = Self::check(scene, cap)?;
         let b = Buffers::carve::<M>(cap, reals, indices)?;
-        if clock.list > 1 {
-            return Err(SetupError::BadCheckpoint);
+        let mut sim = Self::assemble(scene, law, b, grid, cap, clock);
+        sim.check_resumed()?;
+        Ok(sim)
+    }
+
+    /// The checks of [`resume`](Self::resume): everything the hot loops index with must be in
+    /// range (the identities a permutation, the current neighbour list well formed: rows
+    /// increasing and within the capacity, every entry (i, j) with i < j < n, no two wall
+    /// discs, at most the capacity per row). The rows' entry owners are derived data and are
+    /// rebuilt here rather than trusted.
+    fn check_resumed(&mut self) -> Result<(), SetupError> {
+        let bad = |what| Err(SetupError::BadCheckpoint { what });
+        let (n, free) = (self.n, self.free);
+        if self.clock.list > 1 {
+            return bad("the clock's current list is neither 0 nor 1");
         }
-        Ok(Self::assemble(scene, law, b, grid, cap, clock))
+        // Identities: a permutation of 0..free (cell_of is scratch here, marked per identity).
+        let seen = &mut self.b.cell_of[..free];
+        seen.fill(0);
+        for &id in &self.b.id[..free] {
+            match seen.get_mut(id as usize) {
+                Some(s) if *s == 0 => *s = 1,
+                _ => return bad("the disc identities are not a permutation of the particles"),
+            }
+        }
+        if !self.clock.list_valid {
+            return Ok(());
+        }
+        let l = self.clock.list as usize;
+        let (start, partner) = (&self.b.row_start[l][..=n], &self.b.partner[l]);
+        if start[0] != 0 || start[n] as usize > partner.len() {
+            return bad("the neighbour list's rows lie outside its storage");
+        }
+        for (i, row) in start.windows(2).enumerate() {
+            let (a, z) = (row[0] as usize, row[1] as usize);
+            if z < a || z - a > self.per_row {
+                return bad("a neighbour-list row is decreasing or longer than the capacity");
+            }
+            for &j in &partner[a..z] {
+                let j = j as usize;
+                if j <= i || j >= n || (i >= free && j >= free) {
+                    return bad("a neighbour-list entry is not a pair (i, j) with i < j < n");
+                }
+            }
+        }
+        for (i, row) in start.windows(2).enumerate() {
+            self.b.owner[row[0] as usize..row[1] as usize].fill(i as u32);
+        }
+        Ok(())
     }
 
     /// Validates the scene against the capacity; returns the law and the cell grid.
