@@ -39,20 +39,7 @@ fn count_allocations(boundary: Boundary<f64>) -> (usize, u64) {
     let mut sim =
         Sim::<f64, Frictional>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
     sim.randomize(&mut Rng::new(9), 1.0).unwrap();
-    let (count, rest) = bins.split_at_mut(60);
-    let (vx, rest) = rest.split_at_mut(60);
-    let (vy, rest) = rest.split_at_mut(60);
-    let (v2, rest) = rest.split_at_mut(60);
-    let (spin, spin2) = rest.split_at_mut(60);
-    let mut profile = ProfileSums {
-        count,
-        vx,
-        vy,
-        v2,
-        spin,
-        spin2,
-        snapshots: 0,
-    };
+    let mut profile = ProfileSums::from_buffer(&mut bins, 60).unwrap();
     let before = ALLOCATIONS.load(Ordering::SeqCst);
     let mut energy = 0.0;
     for _ in 0..1000 {

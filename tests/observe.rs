@@ -2,9 +2,9 @@
 //! binned profiles (area fraction, u_x, u_y, theta = <|c - u|^2>, spin, theta_rot) checked slab
 //! by slab, including accumulation over snapshots.
 
-use granshear_kernel::dem::observe::{energies, momentum, ProfileSums};
+use granshear_kernel::dem::observe::{energies, momentum};
 use granshear_kernel::dem::{Frictional, Sim};
-use granshear_tests::{periodic_box, storage_for};
+use granshear_tests::{periodic_box, storage_for, ProfileStorage};
 
 #[test]
 fn energies_momentum_and_profiles_of_a_hand_made_state() {
@@ -25,17 +25,8 @@ fn energies_momentum_and_profiles_of_a_hand_made_state() {
     assert!((e.rotational - 1.25).abs() < 1e-14);
     assert_eq!(momentum(&sim), (2.0, 0.0));
 
-    let mut buf = [[0.0f64; 4]; 6];
-    let [count, vx, vy, v2, spin, spin2] = &mut buf;
-    let mut prof = ProfileSums {
-        count,
-        vx,
-        vy,
-        v2,
-        spin,
-        spin2,
-        snapshots: 0,
-    };
+    let mut store = ProfileStorage::new(4);
+    let mut prof = store.sums();
     // Two identical snapshots: the interval average equals the snapshot.
     prof.accumulate(&sim);
     prof.accumulate(&sim);

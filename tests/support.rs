@@ -2,6 +2,8 @@
 //! the contact-law invariant checker that the fuzz target and the corpus replay share
 //! ([`contact_invariants`]).
 
+use granshear_kernel::dem::observe::ProfileSums;
+use granshear_kernel::dem::stress::StressSums;
 use granshear_kernel::dem::{Capacity, Model, Scene};
 
 pub mod contact_invariants;
@@ -45,4 +47,34 @@ pub fn slot(view: &granshear_kernel::dem::sim::ParticleView<'_, f64>, id: u32) -
         .iter()
         .position(|&k| k == id)
         .expect("no disc with that identity")
+}
+
+/// Owned storage for the kernel's profile sums over `bins` slabs.
+pub struct ProfileStorage(Vec<f64>, usize);
+
+impl ProfileStorage {
+    /// Zeroed sums over `bins` slabs.
+    pub fn new(bins: usize) -> Self {
+        Self(vec![0.0; ProfileSums::<f64>::buffer_len(bins)], bins)
+    }
+
+    /// The kernel's view of them.
+    pub fn sums(&mut self) -> ProfileSums<'_, f64> {
+        ProfileSums::from_buffer(&mut self.0, self.1).expect("sized by buffer_len")
+    }
+}
+
+/// Owned storage for the kernel's stress sums over `bins` slabs.
+pub struct StressStorage(Vec<f64>, usize);
+
+impl StressStorage {
+    /// Zeroed sums over `bins` slabs.
+    pub fn new(bins: usize) -> Self {
+        Self(vec![0.0; StressSums::<f64>::buffer_len(bins)], bins)
+    }
+
+    /// The kernel's view of them.
+    pub fn sums(&mut self) -> StressSums<'_, f64> {
+        StressSums::from_buffer(&mut self.0, self.1).expect("sized by buffer_len")
+    }
 }

@@ -446,20 +446,9 @@ pub fn simulate<M: Model>(
         dump: DumpWriter::create(&dir.file("dump.lammpstrj")?)?,
     };
     let slabs = o.slabs;
-    let mut bufs = vec![vec![0.0f64; slabs]; 6];
-    let [count, vx, vy, v2, spin, spin2] = &mut bufs[..] else {
-        unreachable!("six profile buffers")
-    };
-    let mut sums = ProfileSums {
-        count,
-        vx,
-        vy,
-        v2,
-        spin,
-        spin2,
-        snapshots: 0,
-    };
-    sums.clear();
+    let mut profile_buffer = vec![0.0f64; ProfileSums::<f64>::buffer_len(slabs)];
+    let mut sums = ProfileSums::from_buffer(&mut profile_buffer, slabs)
+        .ok_or_else(|| anyhow!("profile storage for {slabs} slabs"))?;
     let s = &r.scene;
     let i_over_m = s.inertia / s.mass;
 

@@ -41,9 +41,9 @@ impl<R: Real> Kinematics<'_, R> {
     }
 }
 
-/// The contact of a listed pair (i, j) with its history entry (`None` for non-rotating models):
-/// `None` if they do not touch, and then the history is reset. Only the positions are read
-/// unless the pair touches (most listed pairs do not).
+/// The contact of a listed pair (i, j) with its history entry (`None` for non-rotating models)
+/// and its branch vector x_i - x_j: `None` if they do not touch, and then the history is reset.
+/// Only the positions are read unless the pair touches (most listed pairs do not).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
@@ -54,7 +54,7 @@ pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
     j: usize,
     discs: &Kinematics<'_, R>,
     history: Option<&mut R>,
-) -> Option<ContactForce<R>> {
+) -> Option<(ContactForce<R>, [R; 2])> {
     let d2 = law.params().diameter * law.params().diameter;
     let ([xi, yi], [xj, yj]) = (discs.pos[i], discs.pos[j]);
     let (dx, dy, dvx_image) = images.image(xi - xj, yi - yj, R::ZERO);
@@ -77,7 +77,7 @@ pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
     if let Some(h) = history {
         *h = c.u_t;
     }
-    Some(c)
+    Some((c, [dx, dy]))
 }
 
 /// What the loop reports.
@@ -116,7 +116,7 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     let (force, torque) = (&mut *d.force, &mut *d.torque);
     let mut entry = |i: u32, j: u32, history: Option<&mut R>| {
         let (i, j) = (i as usize, j as usize);
-        if let Some(c) = pair_contact::<R, I, M>(law, images, dt, i, j, &discs, history) {
+        if let Some((c, _)) = pair_contact::<R, I, M>(law, images, dt, i, j, &discs, history) {
             out.touching += 1;
             let [fxi, fyi] = force[i];
             force[i] = [fxi + c.fx, fyi + c.fy];

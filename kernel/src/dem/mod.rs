@@ -3,6 +3,7 @@
 pub mod boundary;
 mod cells;
 pub mod contact;
+pub mod contacts;
 pub mod error;
 mod forces;
 pub mod integrate;
@@ -14,6 +15,7 @@ pub mod params;
 pub mod scene;
 pub mod sim;
 pub mod storage;
+pub mod stress;
 
 pub use boundary::{Boundary, WallParams};
 pub use error::{InitError, SetupError, StepError};
@@ -21,5 +23,5 @@ pub use model::{Frictional, Model, Smooth};
 pub use parallel::{Executor, InOrder, Job, Parallel};
 pub use params::{ContactLaw, ContactParams, NormalForce};
 pub use scene::{Integrator, Scene};
-pub use sim::{Sim, StepReport};
+pub use sim::{PairContact, Sim, StepReport};
 pub use storage::{Capacity, CapacityError};

@@ -97,6 +97,30 @@ pub struct Slab<R> {
 }
 
 impl<'a, R: Real> ProfileSums<'a, R> {
+    /// The number of reals [`from_buffer`](Self::from_buffer) needs for `bins` slabs.
+    pub const fn buffer_len(bins: usize) -> usize {
+        6 * bins
+    }
+
+    /// Zeroed sums over `bins` slabs carved from one caller buffer, or `None` if it is shorter
+    /// than [`buffer_len`](Self::buffer_len).
+    pub fn from_buffer(buffer: &'a mut [R], bins: usize) -> Option<Self> {
+        let buffer = buffer.get_mut(..Self::buffer_len(bins))?;
+        let mut parts = buffer.chunks_exact_mut(bins.max(1));
+        let mut next = || parts.next().unwrap_or(&mut []);
+        let mut sums = Self {
+            count: next(),
+            vx: next(),
+            vy: next(),
+            v2: next(),
+            spin: next(),
+            spin2: next(),
+            snapshots: 0,
+        };
+        sums.clear();
+        Some(sums)
+    }
+
     /// Zeroes the sums.
     pub fn clear(&mut self) {
         for a in [

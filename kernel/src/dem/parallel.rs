@@ -176,7 +176,7 @@ impl<R: Real, I: Images<R> + Send, M: Model> Job for PairJob<'_, R, I, M> {
                     &discs,
                     history,
                 ) {
-                    Some(c) => {
+                    Some((c, _)) => {
                         self.touching += 1;
                         [c.fx, c.fy, c.torque]
                     }

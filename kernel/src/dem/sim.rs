@@ -12,8 +12,9 @@ use core::marker::PhantomData;
 
 use super::boundary::{wrap, Boundary, Images, LeesEdwards, PeriodicX, WallParams, WallState};
 use super::cells::Grid;
+use super::contact::ContactForce;
 use super::error::{InitError, SetupError, StepError};
-use super::forces::{sweep, Rows, Sweep};
+use super::forces::{pair_contact, sweep, Kinematics, Rows, Sweep};
 use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
 use super::neighbours::{carry_history, gather, CellLists, ListRef, Search};
@@ -50,6 +51,21 @@ pub struct Clock<R> {
     pub list: u8,
     /// Neighbour-list rebuilds so far.
     pub rebuilds: u64,
+}
+
+/// A touching pair at the current state ([`Sim::for_each_contact`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairContact<R> {
+    /// Storage index of the first disc (a free particle).
+    pub i: usize,
+    /// Storage index of the second disc, > i (a wall disc if >= the particle count).
+    pub j: usize,
+    /// The branch vector x_i - x_j (minimum image).
+    pub branch: [R; 2],
+    /// The contact law's result at the current state (force on i; j feels the opposite).
+    pub force: ContactForce<R>,
+    /// The stored tangential displacement u_t (zero for non-rotating models).
+    pub history: R,
 }
 
 /// What a step did.
@@ -545,39 +561,77 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         Ok(true)
     }
 
-    /// The elastic energy stored in the contacts: sum over touching pairs of k_n delta^2 / 2
-    /// plus, for rotating models, k_t u_t^2 / 2 (the tangential springs' histories). With the
-    /// kinetic energies it is the conserved total of an elastic (eta = 0), frictionless gas.
-    pub fn contact_energy(&self) -> R {
+    /// Calls `visit` for every touching pair of the current neighbour list (nothing before the
+    /// first step), with the contact law evaluated at the current state: the current overlap and
+    /// relative velocity, the stored tangential displacement and no time step, i.e. the
+    /// instantaneous forces F_n = k_n delta - eta_n v_n and F_t = -k_t u_t - eta_t v_t, Coulomb
+    /// limited (module [`contact`](super::contact)). Pairs come in list order; j is a wall disc
+    /// when `j >= ` the particle count.
+    pub fn for_each_contact(&self, mut visit: impl FnMut(&PairContact<R>)) {
         if !self.clock.list_valid {
-            return R::ZERO;
+            return;
         }
         let (n, l) = (self.n, self.clock.list as usize);
-        let p = self.scene.contact;
-        let d2 = p.diameter * p.diameter;
+        let pairs = self.b.row_start[l][n] as usize;
+        let discs = Kinematics {
+            pos: &self.b.discs.pos[..n],
+            vel: &self.b.discs.vel[..n],
+            spin: if M::ROTATION {
+                &self.b.discs.spin[..n]
+            } else {
+                &[]
+            },
+        };
+        let entries = self.b.owner[..pairs]
+            .iter()
+            .zip(&self.b.partner[l][..pairs])
+            .enumerate();
         let (periodic, le) = (self.periodic_x(), self.le_images());
-        let (start, partner) = (&self.b.row_start[l], &self.b.partner[l]);
-        let mut energy = R::ZERO;
-        for i in 0..n {
-            for q in start[i] as usize..start[i + 1] as usize {
-                let j = partner[q] as usize;
-                let ([xi, yi], [xj, yj]) = (self.b.discs.pos[i], self.b.discs.pos[j]);
-                let (dx, dy) = (xi - xj, yi - yj);
-                let (dx, dy, _) = match self.scene.boundary {
-                    Boundary::Walls(_) => periodic.image(dx, dy, R::ZERO),
-                    Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
-                };
-                let r2 = dx * dx + dy * dy;
-                if r2 < d2 {
-                    let overlap = p.diameter - r2.sqrt();
-                    energy += R::HALF * p.k_n * overlap * overlap;
-                    if M::ROTATION {
-                        let u = self.b.history[l][q];
-                        energy += R::HALF * p.k_t * u * u;
-                    }
+        for (p, (&i, &j)) in entries {
+            let (i, j) = (i as usize, j as usize);
+            let mut history = if M::ROTATION {
+                self.b.history[l].get(p).copied().unwrap_or(R::ZERO)
+            } else {
+                R::ZERO
+            };
+            let stored = history;
+            let h = if M::ROTATION {
+                Some(&mut history)
+            } else {
+                None
+            };
+            let touch = match self.scene.boundary {
+                Boundary::Walls(_) => {
+                    pair_contact::<R, _, M>(&self.law, &periodic, R::ZERO, i, j, &discs, h)
                 }
+                Boundary::LeesEdwards { .. } => {
+                    pair_contact::<R, _, M>(&self.law, &le, R::ZERO, i, j, &discs, h)
+                }
+            };
+            if let Some((force, branch)) = touch {
+                visit(&PairContact {
+                    i,
+                    j,
+                    branch,
+                    force,
+                    history: stored,
+                });
             }
         }
+    }
+
+    /// The elastic energy stored in the contacts: sum over touching pairs of k_n delta^2 / 2
+    /// plus, for rotating models, k_t u_t^2 / 2 (the tangential springs' stored histories). With
+    /// the kinetic energies it is the conserved total of an elastic (eta = 0), frictionless gas.
+    pub fn contact_energy(&self) -> R {
+        let p = self.scene.contact;
+        let mut energy = R::ZERO;
+        self.for_each_contact(|c| {
+            energy += R::HALF * p.k_n * c.force.overlap * c.force.overlap;
+            if M::ROTATION {
+                energy += R::HALF * p.k_t * c.history * c.history;
+            }
+        });
         energy
     }
 
