@@ -8,6 +8,11 @@
 //! - `profiles.csv` `t,y,nu,ux,uy,theta,omega,theta_rot`: for each profile interval, the
 //!   kernel's [`ProfileSums`] over the snapshots taken every profile sample interval inside it
 //!   (pooled, LAMMPS's `ave/chunk norm all`), one row per slab, t the interval's midpoint,
+//! - `stress.csv` `t,y,pxx,pxy,pyx,pyy,pxx_kin,pxy_kin,pyy_kin`: the kernel's [`StressSums`]
+//!   (pressure tensor, kinetic + contact virial, positive in compression) over the same
+//!   snapshots and slabs as the profiles,
+//! - `contacts.csv` `t,pairs,wall_pairs,in_contact,binary,sliding`: the kernel's
+//!   [`contact_stats`] at every energy row,
 //! - `dump.lammpstrj`: a particle frame at t = 0, every dump interval and at the end,
 //!
 //! streaming and flushed as it goes (a run in progress can be plotted with `granshear plot`).
@@ -20,8 +25,10 @@ use std::time::{Duration, Instant};
 
 use anyhow::{anyhow, bail, Context, Result};
 use clap::Args;
+use granshear_kernel::dem::contacts::contact_stats;
 use granshear_kernel::dem::error::StepError;
 use granshear_kernel::dem::observe::{energies, ProfileSums};
+use granshear_kernel::dem::stress::StressSums;
 use granshear_kernel::dem::{Boundary, CapacityError, Frictional, Model, Parallel, Sim, Smooth};
 use granshear_kernel::rng::Rng;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -33,10 +40,12 @@ use crate::scene::{self, Length, ModelKind, Resolved};
 use crate::threads::Pool;
 
 /// The files a run writes (besides the plots), refused if present unless `--force`.
-pub const RESULTS: [&str; 5] = [
+pub const RESULTS: [&str; 7] = [
     "scene.toml",
     "energy.csv",
     "profiles.csv",
+    "stress.csv",
+    "contacts.csv",
     "dump.lammpstrj",
     "checkpoint.postcard",
 ];
@@ -206,6 +215,8 @@ fn every(interval: f64, dt: f64) -> u64 {
 struct Writers {
     energy: csv::Writer<std::fs::File>,
     profiles: csv::Writer<std::fs::File>,
+    stress: csv::Writer<std::fs::File>,
+    contacts: csv::Writer<std::fs::File>,
     dump: DumpWriter,
 }
 
@@ -232,6 +243,20 @@ fn energy_row<M: Model>(sim: &Sim<'_, f64, M>) -> [f64; 6] {
         Boundary::LeesEdwards { speed } => (-speed, speed),
     };
     [c.time, e.translational, e.rotational, e.total(), lo, hi]
+}
+
+/// Writes the contact statistics of the current state (counts; `in_contact` of the particles).
+fn contacts_row<M: Model>(
+    w: &mut csv::Writer<std::fs::File>,
+    sim: &Sim<'_, f64, M>,
+    coordination: &mut [u32],
+) -> Result<()> {
+    let c = contact_stats(sim, coordination).map_err(|e| anyhow!("contact statistics: {e}"))?;
+    let values = [c.pairs, c.wall_pairs, c.in_contact, c.binary, c.sliding].map(f64::from);
+    let mut line = vec![sim.clock().time];
+    line.extend(values);
+    row(w, "contacts.csv", &line)?;
+    w.flush().context("cannot write contacts.csv")
 }
 
 /// The dump frame of the current state: free discs by identity, then the wall discs.
@@ -443,17 +468,41 @@ pub fn simulate<M: Model>(
             "profiles.csv",
             &["t", "y", "nu", "ux", "uy", "theta", "omega", "theta_rot"],
         )?,
+        stress: csv_writer(
+            dir,
+            "stress.csv",
+            &[
+                "t", "y", "pxx", "pxy", "pyx", "pyy", "pxx_kin", "pxy_kin", "pyy_kin",
+            ],
+        )?,
+        contacts: csv_writer(
+            dir,
+            "contacts.csv",
+            &[
+                "t",
+                "pairs",
+                "wall_pairs",
+                "in_contact",
+                "binary",
+                "sliding",
+            ],
+        )?,
         dump: DumpWriter::create(&dir.file("dump.lammpstrj")?)?,
     };
     let slabs = o.slabs;
     let mut profile_buffer = vec![0.0f64; ProfileSums::<f64>::buffer_len(slabs)];
     let mut sums = ProfileSums::from_buffer(&mut profile_buffer, slabs)
         .ok_or_else(|| anyhow!("profile storage for {slabs} slabs"))?;
+    let mut stress_buffer = vec![0.0f64; StressSums::<f64>::buffer_len(slabs)];
+    let mut stress = StressSums::from_buffer(&mut stress_buffer, slabs)
+        .ok_or_else(|| anyhow!("stress storage for {slabs} slabs"))?;
+    let mut coordination = vec![0u32; r.scene.discs()];
     let s = &r.scene;
     let i_over_m = s.inertia / s.mass;
 
     row(&mut w.energy, "energy.csv", &energy_row(&sim))?;
     w.energy.flush()?;
+    contacts_row(&mut w.contacts, &sim, &mut coordination)?;
     w.dump.write(&frame(&sim))?;
     let mut progress = Progress::new(total, s.particles);
     let mut interval_start = sim.clock().time;
@@ -466,11 +515,13 @@ pub fn simulate<M: Model>(
         stepped.map_err(|e| step_error(r, e, sim.clock().time))?;
         if step.is_multiple_of(s_every) {
             sums.accumulate(&sim);
+            stress.accumulate(&sim);
         }
         if step.is_multiple_of(e_every) || step == total {
             let er = energy_row(&sim);
             row(&mut w.energy, "energy.csv", &er)?;
             w.energy.flush()?;
+            contacts_row(&mut w.contacts, &sim, &mut coordination)?;
             progress.update(step, er[0], Some(er[3]));
         } else if step.is_multiple_of(2048) {
             progress.update(step, sim.clock().time, None);
@@ -496,7 +547,27 @@ pub fn simulate<M: Model>(
                 )?;
             }
             w.profiles.flush()?;
+            for k in 0..slabs {
+                let p = stress.slab(k, s.width, s.height, s.mass);
+                row(
+                    &mut w.stress,
+                    "stress.csv",
+                    &[
+                        t_mid,
+                        p.y,
+                        p.xx,
+                        p.xy,
+                        p.yx,
+                        p.yy,
+                        p.kinetic[0],
+                        p.kinetic[1],
+                        p.kinetic[2],
+                    ],
+                )?;
+            }
+            w.stress.flush()?;
             sums.clear();
+            stress.clear();
             interval_start = t_now;
         }
         if step.is_multiple_of(d_every) || step == total {
@@ -607,6 +678,7 @@ dump_interval = 1.0
                 read("energy.csv"),
                 read("profiles.csv"),
                 read("dump.lammpstrj"),
+                [read("stress.csv"), read("contacts.csv")],
             );
             std::fs::remove_dir_all(&out).ok();
             all
@@ -638,6 +710,14 @@ dump_interval = 1.0
             "t,e_trans,e_rot,e_total,wall_lo_ux,wall_hi_ux"
         );
         assert_eq!(head("profiles.csv"), "t,y,nu,ux,uy,theta,omega,theta_rot");
+        assert_eq!(
+            head("stress.csv"),
+            "t,y,pxx,pxy,pyx,pyy,pxx_kin,pxy_kin,pyy_kin"
+        );
+        assert_eq!(
+            head("contacts.csv"),
+            "t,pairs,wall_pairs,in_contact,binary,sliding"
+        );
 
         // t = 0: a Maxwellian of theta = <|c|^2> = 1 has e_trans = N theta / 2 up to sampling
         // error (relative sd sqrt(1/N) for the 2N Gaussian components, mean removed), no spin,
@@ -689,6 +769,30 @@ dump_interval = 1.0
             (nu_mean - expected).abs() < 1e-9 * expected,
             "{nu_mean} vs {expected}"
         );
+
+        // stress: the same 3 x 10 rows; the pressure is positive and the kinetic part of P_xx
+        // is part of the total (the contact virial of repulsive contacts adds to it).
+        let st = read_columns(&out.join("stress.csv"), &["t", "pxx", "pyy", "pxx_kin"]).unwrap();
+        assert_eq!(st.rows(), 30);
+        assert_eq!(st.get("t"), p.get("t"));
+        assert!((0..30).all(|k| st.get("pxx")[k] > 0.0 && st.get("pyy")[k] > 0.0));
+        // contacts: one row per energy row; binary contacts are particle-particle contacts,
+        // whose discs are in contact.
+        let c = read_columns(
+            &out.join("contacts.csv"),
+            &["t", "pairs", "in_contact", "binary"],
+        )
+        .unwrap();
+        assert_eq!(c.get("t"), e.get("t"));
+        assert!((0..c.rows()).all(|k| {
+            let (pairs, binary, touching) = (
+                c.get("pairs")[k],
+                c.get("binary")[k],
+                c.get("in_contact")[k],
+            );
+            binary <= pairs && 2.0 * binary <= touching
+        }));
+        assert!(c.get("pairs").iter().sum::<f64>() > 0.0);
 
         // dump: frames at t = 0, 1, 2, 3, each with all discs and wall discs by identity
         let frames = crate::output::dump::read(&out.join("dump.lammpstrj")).unwrap();
