@@ -38,6 +38,10 @@
 //! p = nu theta / 2. The rotational temperature is theta_rot = (I/m) `<(omega - <omega>)^2>`,
 //! the rotational analogue with the same energy scale (E_rot per particle = m theta_rot / 2).
 //! Profiles are binned in y into slabs; slab k spans [y_lo + k h, y_lo + (k+1) h).
+//! Stresses are pressure tensors P_ab, positive in compression, P_xy the flux of x momentum in
+//! y (simple shear with du_x/dy > 0 has P_xy < 0); the DEM measures them in units of m / t^2
+//! (force per length), the kinetic theory per particle density rho_p = m / (pi sigma^2 / 4), so
+//! that a DEM stress divided by rho_p = 4/pi is the theory's ([`dem::stress`]).
 #![no_std]
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
