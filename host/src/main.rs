@@ -6,6 +6,7 @@ mod cli;
 mod collide;
 mod output;
 mod plot;
+mod plot_stress;
 mod run;
 mod scene;
 mod stability;

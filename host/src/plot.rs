@@ -11,7 +11,9 @@
 //! - `snapshots/t<time>.svg`: every frame of the particle dump (fig. 4.2);
 //! - `clusters.csv` (`t,y,nu`) and `clusters.svg`: the dense clusters of each profile interval
 //!   (see [`crate::analyse`]) against t, and `summary.txt`: the energy's window means, when the
-//!   plateau is reached, and how many clusters there are when (also printed).
+//!   plateau is reached, and how many clusters there are when (also printed);
+//! - `stress-late.csv`, `stress-late.svg` and the stress and contact lines of `summary.txt`
+//!   (see [`crate::plot_stress`]).
 
 use std::path::{Path, PathBuf};
 
@@ -43,7 +45,11 @@ pub fn all(dir: &Path) -> Result<()> {
     energy(dir)?;
     profiles(dir)?;
     snapshots(dir)?;
-    let text = summary(dir)?;
+    let mut text = summary(dir)?;
+    let particles = crate::scene::load(&dir.join("scene.toml"))
+        .ok()
+        .map(|r| r.scene.particles);
+    crate::plot_stress::late(dir, particles, &mut text)?;
     let path = dir.join("summary.txt");
     std::fs::write(&path, &text).with_context(|| format!("cannot write {}", path.display()))?;
     print!("{text}");

@@ -812,10 +812,18 @@ dump_interval = 1.0
             "spacetime-nu.svg",
             "spacetime-theta.svg",
             "profiles-late.svg",
+            "stress-late.svg",
         ] {
             assert!(out.join(f).exists(), "{f}");
         }
         assert!(out.join("snapshots").read_dir().unwrap().count() >= 4);
+        // the late stress profile (the last of the 3 intervals) and its summary lines
+        let late = read_columns(&out.join("stress-late.csv"), &["y", "pyy"]).unwrap();
+        assert_eq!(late.rows(), 10);
+        let summary = std::fs::read_to_string(out.join("summary.txt")).unwrap();
+        assert!(
+            summary.contains("late stress") && summary.contains("% of the particles in contact")
+        );
 
         // the results are protected
         let again = execute(&r, &out, false, 1, false).unwrap_err().to_string();
