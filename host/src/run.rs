@@ -50,6 +50,16 @@ pub const RESULTS: [&str; 7] = [
     "checkpoint.postcard",
 ];
 
+/// The columns of `contacts.csv`.
+pub const CONTACT_COLUMNS: [&str; 6] = [
+    "t",
+    "pairs",
+    "wall_pairs",
+    "in_contact",
+    "binary",
+    "sliding",
+];
+
 /// The length of `granshear` without arguments: the default scene for 500 time units
 /// (0.6 M steps; about two minutes on one loaded core of the project's machines).
 pub const DEFAULT_LENGTH: f64 = 500.0;
@@ -475,18 +485,7 @@ pub fn simulate<M: Model>(
                 "t", "y", "pxx", "pxy", "pyx", "pyy", "pxx_kin", "pxy_kin", "pyy_kin",
             ],
         )?,
-        contacts: csv_writer(
-            dir,
-            "contacts.csv",
-            &[
-                "t",
-                "pairs",
-                "wall_pairs",
-                "in_contact",
-                "binary",
-                "sliding",
-            ],
-        )?,
+        contacts: csv_writer(dir, "contacts.csv", &CONTACT_COLUMNS)?,
         dump: DumpWriter::create(&dir.file("dump.lammpstrj")?)?,
     };
     let slabs = o.slabs;
