@@ -126,8 +126,22 @@ impl<'a, R: Real> StressSums<'a, R> {
     }
 
     /// The number of slabs (the shortest slice).
-    pub fn bins(&mut self) -> usize {
-        self.slices().iter().map(|a| a.len()).min().unwrap_or(0)
+    pub fn bins(&self) -> usize {
+        [
+            self.count.len(),
+            self.vx.len(),
+            self.vy.len(),
+            self.vxx.len(),
+            self.vxy.len(),
+            self.vyy.len(),
+            self.cxx.len(),
+            self.cxy.len(),
+            self.cyx.len(),
+            self.cyy.len(),
+        ]
+        .into_iter()
+        .min()
+        .unwrap_or(0)
     }
 
     /// Adds a snapshot of `sim`: its discs (those outside [-Delta/2, Delta/2) are not counted)
@@ -179,7 +193,7 @@ impl<'a, R: Real> StressSums<'a, R> {
 
     /// The pressure tensor of slab `k` (zero where nothing was seen) for a scene of width
     /// `width`, height `height` and disc mass `mass`.
-    pub fn slab(&mut self, k: usize, width: R, height: R, mass: R) -> SlabStress<R> {
+    pub fn slab(&self, k: usize, width: R, height: R, mass: R) -> SlabStress<R> {
         let bins = self.bins();
         let h = height / R::from_u32(bins.max(1) as u32);
         let y = -height * R::HALF + (R::from_u32(k as u32) + R::HALF) * h;
