@@ -4,9 +4,11 @@
 //! Storage order: indices 0..N are the free discs, then the lower wall's discs, then the upper
 //! wall's (walls only). Wall discs are integrated with their wall, never as particles.
 //!
-//! Invariants the hot loops rely on (established by [`Sim::new`] and the rebuild): every
-//! neighbour-list row lies inside the partner array; every partner is a valid disc index; all
-//! per-disc arrays have the same length n (spin arrays empty for non-rotating models).
+//! Invariants the hot loops rely on (established by [`Sim::new`] and the rebuild, and checked by
+//! [`Sim::resume`] for buffers from outside): every neighbour-list row lies inside the partner
+//! array; every entry is a pair (i, j) of disc indices with i < j, i a free disc, and knows its
+//! row (`owner`); all per-disc arrays have the same length n (spin arrays empty for
+//! non-rotating models).
 
 use core::marker::PhantomData;
 
