@@ -55,3 +55,30 @@ fn smooth_ab2_walls() {
         0x5506_18c9_ddce_8e18
     );
 }
+
+/// A compressed hexagonal patch of seven discs (centre-to-centre 0.95, so the centre disc has six
+/// contacts and the others three): the summation order of a disc's contributions (forces.rs)
+/// matters here, which the dilute scenes above never exercise, so this hash pins it too.
+#[test]
+fn frictional_ab2_compressed_patch() {
+    let mut scene = Scene::<f64>::thesis();
+    scene.particles = 7;
+    scene.width = 20.0;
+    scene.height = 20.0;
+    scene.boundary = Boundary::LeesEdwards { speed: 0.0 };
+    let mut st = storage_for::<Frictional>(&scene, 16);
+    let mut sim =
+        Sim::<f64, Frictional>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
+    let mut rng = Rng::new(7);
+    let mut kick = || 0.3 * (rng.uniform::<f64>() - 0.5);
+    sim.set_particle(0, (10.0, 0.0), (kick(), kick()), kick());
+    for k in 0..6 {
+        let a = std::f64::consts::FRAC_PI_3 * k as f64;
+        let pos = (10.0 + 0.95 * a.cos(), 0.95 * a.sin());
+        sim.set_particle(k + 1, pos, (kick(), kick()), kick());
+    }
+    sim.run(300).unwrap();
+    let h = state_hash(&sim);
+    println!("frictional compressed patch: {h:#018x}");
+    assert_eq!(h, 0x5305_05b0_2889_6b6c);
+}
