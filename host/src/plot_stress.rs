@@ -23,7 +23,27 @@ const WALL_LAYER: f64 = 5.0;
 
 /// The particle density rho_p = m / (pi sigma^2 / 4) that turns DEM stresses into the kinetic
 /// theory's (README, "Units and conventions").
-const RHO_P: f64 = 4.0 / std::f64::consts::PI;
+pub const RHO_P: f64 = 4.0 / std::f64::consts::PI;
+
+/// The bulk means (slabs more than [`WALL_LAYER`] from the walls at -+`height`/2) of P_yy and
+/// P_xy over the rows of the run's `stress.csv` with t >= `t_from`, in the DEM's units; `None`
+/// if the run has no stress.csv (made before it existed) or no such rows.
+pub fn bulk_stress(dir: &Path, t_from: f64, height: f64) -> Result<Option<[f64; 2]>> {
+    let path = dir.join("stress.csv");
+    if !path.exists() {
+        return Ok(None);
+    }
+    let p = read_columns(&path, &["t", "y", "pyy", "pxy"])?;
+    let half = height / 2.0;
+    let rows: Vec<usize> = (0..p.rows())
+        .filter(|&k| p.get("t")[k] >= t_from && half - p.get("y")[k].abs() > WALL_LAYER)
+        .collect();
+    if rows.is_empty() {
+        return Ok(None);
+    }
+    let mean = |f: &str| rows.iter().map(|&k| p.get(f)[k]).sum::<f64>() / rows.len() as f64;
+    Ok(Some([mean("pyy"), mean("pxy")]))
+}
 
 /// Writes the late stress profile and appends the summary lines to `s`; `particles` is the
 /// number of free discs (for the fraction in contact; from the run's scene.toml).

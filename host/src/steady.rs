@@ -9,6 +9,7 @@
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::{read_columns, write_columns};
+use crate::plot_stress::RHO_P;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use granshear_kernel::theory::coeffs::{e_eff, Coefficients};
@@ -306,6 +307,20 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
                 f.solves,
                 t0.elapsed()
             );
+            let run = a.fit.as_deref().unwrap_or(Path::new(""));
+            let note = match crate::plot_stress::bulk_stress(run, d.t_from, a.height)? {
+                Some([pyy, pxy]) => {
+                    let (p_dem, tau_dem) = (pyy / RHO_P, pxy / RHO_P);
+                    format!(
+                        "{note}DEM stress over the same window (stress.csv, bulk slabs, theory units = DEM / (4/pi)): \
+                         p = {p_dem:.6e}, tau = {tau_dem:.6e}, (tau/p)^2 = {:.6e}; fit / DEM: p {:.3}, tau {:.3}\n",
+                        (tau_dem / p_dem).powi(2),
+                        f.p / p_dem,
+                        f.tau / tau_dem
+                    )
+                }
+                None => note,
+            };
             print!("{note}");
             (f.p, f.tau, f.e, Some(note))
         }
@@ -623,6 +638,21 @@ mod tests {
             }
         }
         std::fs::write(run.join("profiles.csv"), s).unwrap();
+        // The DEM's own stresses: rho_p (0.1, -0.0017) in the bulk at times 30 and 40 (the fit
+        // window), something else at t = 10 and in the wall layers (left out of the means).
+        let mut st = String::from("t,y,pxx,pxy,pyx,pyy,pxx_kin,pxy_kin,pyy_kin\n");
+        for t in [10.0, 30.0, 40.0] {
+            for &yk in &y {
+                let bulk = t > 20.0 && yk.abs() < 85.0;
+                let (pyy, pxy) = if bulk {
+                    (0.1 * RHO_P, -0.0017 * RHO_P)
+                } else {
+                    (7.0, 7.0)
+                };
+                st += &format!("{t},{yk},0,{pxy},0,{pyy},0,0,0\n");
+            }
+        }
+        std::fs::write(run.join("stress.csv"), st).unwrap();
         let out = base.join("out");
         let w = Wrap::parse_from([
             "x",
@@ -642,6 +672,13 @@ mod tests {
         // Exact data after averaging: the fit tolerance (1e-3, see the kernel's fit test).
         assert!((get("p ") / 0.1 - 1.0).abs() < 1e-3, "{fit}");
         assert!((get("tau ") / -0.0017 - 1.0).abs() < 1e-3, "{fit}");
+        // The DEM stresses of the same window, beside the fit: equal here.
+        let dem = fit.lines().find(|l| l.starts_with("DEM stress")).unwrap();
+        assert!(
+            dem.contains("p = 1.000000e-1") && dem.contains("tau = -1.700000e-3"),
+            "{dem}"
+        );
+        assert!(dem.contains("fit / DEM: p 1.000, tau 1.000"), "{dem}");
         for f in [
             "steady.csv",
             "dem_window.csv",
