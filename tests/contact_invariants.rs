@@ -56,9 +56,6 @@
 //! cannot do and what no simulation reaches; `fuzz/known_bugs/contact_law/` holds one case of
 //! each for the strict checker (see `tests/fuzz_corpus.rs`):
 //!
-//! - `0 < |d| < 2^-511` (f64; `2^-63` for f32): |d|^2 is subnormal or zero, so the kernel's
-//!   normal loses its length (|n| = 0.9 for d = (2e-162, 0)) or falls back to (1, 0) whatever
-//!   the direction of d;
 //! - sigma below about 1e-154 or above 1e154 (f64): sigma^2 under- or overflows and the
 //!   contact test `|d|^2 < sigma^2` misses overlapping pairs;
 //! - the linear law's force floor `-MAX` (`ContactLaw::force_floor`) turns an overflowing pull
@@ -66,7 +63,12 @@
 //!   returns `Ok` with a saturated force instead of `Overflow` (eta_n = 1e300, v_n = 1e10).
 //!
 //! (A subnormal k_t once made 1/k_t infinite and, with mu = 0, stored a NaN history; the kernel
-//! now divides by k_t in the sliding branch, and the case is a seed.)
+//! now divides by k_t in the sliding branch, and the case is a seed. Distances whose square is
+//! subnormal or zero, `0 < |d| < 2^-511` in f64 and `2^-63` in f32, once gave a normal of the
+//! wrong length (|n| = 0.9 for d = (2e-162, 0); |n| = 1.1 in f32 for d ~ 4e-23, which let the
+//! sliding spring grow beyond |u_t| + |v| dt, found by CI's exploratory fuzzing) or direction
+//! ((1, 0) for d = (-1e-170, 0)); the kernel now takes |d| from `hypot` there, and the cases
+//! are seeds.)
 
 // `ensure!(a <= b, ..)` fails on NaN on purpose; clippy reads the negation inside as `a > b`.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -432,8 +434,6 @@ struct Geometry {
     /// The unit normal d / |d|, or (1, 0) for coincident centres (the kernel's convention).
     n: (f64, f64),
     coincident: bool,
-    /// |d|^2 is subnormal or zero in the precision: the kernel's normal is unreliable.
-    tiny_distance: bool,
     /// sigma^2 and |d|^2 are normal and finite: the contact test is reliable.
     detect_reliable: bool,
 }
@@ -451,13 +451,11 @@ fn geometry(dx: f64, dy: f64, d: f64, precision: Precision) -> Geometry {
     } else {
         (dx / r, dy / r)
     };
-    let tiny_distance = !coincident && m < tiny;
     Geometry {
         r,
         n,
         coincident,
-        tiny_distance,
-        detect_reliable: d >= 2.0 * tiny && d <= huge && !tiny_distance && r <= huge,
+        detect_reliable: d >= 2.0 * tiny && d <= huge && r <= huge,
     }
 }
 
@@ -588,7 +586,7 @@ fn check_typed<R: Real, M: Model>(case: &Case, strict: bool) -> Result<(), Strin
     check_force::<R, M>(&p, &kin, u_t, dt, &c, &g, strict, e, den)?;
 
     // Equal and opposite: swapping i and j negates d and dv and keeps the spin sum.
-    if !g.coincident && (!g.tiny_distance || strict) {
+    if !g.coincident {
         let swapped = PairKinematics {
             dx: -kin.dx,
             dy: -kin.dy,
@@ -635,7 +633,6 @@ fn check_force<R: Real, M: Model>(
     let d = x(p.diameter);
     let (f_n, f_t) = (x(c.f_n), x(c.f_t));
     let overlap = x(c.overlap);
-    let reliable_normal = !g.tiny_distance || strict;
 
     // Touching, with a sane overlap.
     ensure!(
@@ -649,14 +646,12 @@ fn check_force<R: Real, M: Model>(
             g.r
         );
     }
-    if reliable_normal {
-        let err = (overlap - (d - g.r)).abs();
-        ensure!(
-            err <= 4.0 * e * d + den,
-            "overlap {overlap:e} != sigma - |d| = {:e}",
-            d - g.r
-        );
-    }
+    let err = (overlap - (d - g.r)).abs();
+    ensure!(
+        err <= 4.0 * e * d + den,
+        "overlap {overlap:e} != sigma - |d| = {:e}",
+        d - g.r
+    );
 
     // Coulomb, exactly, against the same rounded product the kernel clamps to.
     let limit = p.mu * c.f_n.abs();
@@ -691,54 +686,52 @@ fn check_force<R: Real, M: Model>(
     let dv = dvx.hypot(dvy);
     let (nx, ny) = g.n;
     let (tx, ty) = (-ny, nx);
-    if reliable_normal {
-        // F = F_n n + F_t t with n, t the checker's orthonormal pair.
-        let (fx, fy) = (x(c.fx), x(c.fy));
-        let tol = 6.0 * e * (f_n.abs() + f_t.abs()) + 4.0 * den;
-        let along_n = fx * nx + fy * ny;
-        let along_t = fx * tx + fy * ty;
-        ensure!(
-            le((along_n - f_n).abs(), tol) && le((along_t - f_t).abs(), tol),
-            "F = ({fx:e}, {fy:e}) is not F_n n + F_t t: projections ({along_n:e}, {along_t:e}) \
-             vs (F_n, F_t) = ({f_n:e}, {f_t:e}), n = ({nx:e}, {ny:e})"
-        );
+    // F = F_n n + F_t t with n, t the checker's orthonormal pair.
+    let (fx, fy) = (x(c.fx), x(c.fy));
+    let tol = 6.0 * e * (f_n.abs() + f_t.abs()) + 4.0 * den;
+    let along_n = fx * nx + fy * ny;
+    let along_t = fx * tx + fy * ty;
+    ensure!(
+        le((along_n - f_n).abs(), tol) && le((along_t - f_t).abs(), tol),
+        "F = ({fx:e}, {fy:e}) is not F_n n + F_t t: projections ({along_n:e}, {along_t:e}) \
+         vs (F_n, F_t) = ({f_n:e}, {f_t:e}), n = ({nx:e}, {ny:e})"
+    );
 
-        // The normal dashpot: non-conservative rate (F_n - k_n delta) v_n <= 0, weight in
-        // [1/2, 3/2].
-        let k_delta = x(p.k_n * c.overlap);
-        let eta_n = x(p.eta_n);
-        let v_n = dvx * nx + dvy * ny;
-        let dash = f_n - k_delta;
-        let scale = k_delta.abs() + f_n.abs() + 1.5 * eta_n * dv;
-        let rate = dash * v_n;
+    // The normal dashpot: non-conservative rate (F_n - k_n delta) v_n <= 0, weight in
+    // [1/2, 3/2].
+    let k_delta = x(p.k_n * c.overlap);
+    let eta_n = x(p.eta_n);
+    let v_n = dvx * nx + dvy * ny;
+    let dash = f_n - k_delta;
+    let scale = k_delta.abs() + f_n.abs() + 1.5 * eta_n * dv;
+    let rate = dash * v_n;
+    ensure!(
+        le(
+            rate,
+            (4.0 * e * scale + 4.0 * den * (1.0 + dv + eta_n)) * dv
+        ),
+        "the normal dashpot adds energy: (F_n - k_n delta) v_n = {rate:e} > 0 \
+         (F_n = {f_n:e}, k_n delta = {k_delta:e}, v_n = {v_n:e})"
+    );
+    let clamped = p.normal_force == NormalForce::Repulsive && f_n == 0.0;
+    // The linear law's floor -MAX turns an overflowing (-inf) pull into -MAX instead of an
+    // Overflow error (a known limitation, inputs far outside the safe bound).
+    let saturated = c.f_n == -R::MAX && !strict;
+    if !clamped && !saturated {
+        let tol = 4.0 * e * scale + 4.0 * e * eta_n * dv + 4.0 * den * (1.0 + dv + eta_n);
+        let a = eta_n * v_n.abs();
         ensure!(
-            le(
-                rate,
-                (4.0 * e * scale + 4.0 * den * (1.0 + dv + eta_n)) * dv
-            ),
-            "the normal dashpot adds energy: (F_n - k_n delta) v_n = {rate:e} > 0 \
-             (F_n = {f_n:e}, k_n delta = {k_delta:e}, v_n = {v_n:e})"
+            le(0.5 * a - tol, dash.abs()) && le(dash.abs(), 1.5 * a + tol),
+            "normal dashpot |F_n - k_n delta| = {:e} outside [1/2, 3/2] eta_n |v_n| = \
+             [{:e}, {:e}]",
+            dash.abs(),
+            0.5 * a,
+            1.5 * a
         );
-        let clamped = p.normal_force == NormalForce::Repulsive && f_n == 0.0;
-        // The linear law's floor -MAX turns an overflowing (-inf) pull into -MAX instead of an
-        // Overflow error (a known limitation, inputs far outside the safe bound).
-        let saturated = c.f_n == -R::MAX && !strict;
-        if !clamped && !saturated {
-            let tol = 4.0 * e * scale + 4.0 * e * eta_n * dv + 4.0 * den * (1.0 + dv + eta_n);
-            let a = eta_n * v_n.abs();
-            ensure!(
-                le(0.5 * a - tol, dash.abs()) && le(dash.abs(), 1.5 * a + tol),
-                "normal dashpot |F_n - k_n delta| = {:e} outside [1/2, 3/2] eta_n |v_n| = \
-                 [{:e}, {:e}]",
-                dash.abs(),
-                0.5 * a,
-                1.5 * a
-            );
-        }
+    }
 
-        if M::ROTATION {
-            check_tangential(p, kin, u_t, dt, c, (tx, ty), e, den)?;
-        }
+    if M::ROTATION {
+        check_tangential(p, kin, u_t, dt, c, (tx, ty), e, den)?;
     }
     if M::ROTATION {
         // Sliding: the Coulomb force and the truncated spring k_t u_t = -F_t.
@@ -1103,6 +1096,20 @@ pub fn seed_cases() -> Vec<(&'static str, Case)> {
         ),
         ("zero-dt", with(&|c| c.dt = 0.0)),
         ("subnormal-dt", with(&|c| c.dt = f64::from_bits(3))),
+        (
+            "subnormal-distance-normal-not-unit",
+            with(&|c| {
+                c.kin.dx = 2e-162;
+                c.kin.dy = 0.0;
+            }),
+        ),
+        (
+            "subnormal-distance-normal-wrong-direction",
+            with(&|c| {
+                c.kin.dx = -1e-170;
+                c.kin.dy = 0.0;
+            }),
+        ),
         ("negative-dt", with(&|c| c.dt = -THESIS_DT)),
         ("nan-dx", with(&|c| c.kin.dx = f64::NAN)),
         ("inf-dvy", with(&|c| c.kin.dvy = f64::INFINITY)),
@@ -1175,20 +1182,6 @@ pub fn known_bug_cases() -> Vec<(&'static str, Case)> {
         c
     };
     vec![
-        (
-            "subnormal-distance-normal-not-unit",
-            with(&|c| {
-                c.kin.dx = 2e-162;
-                c.kin.dy = 0.0;
-            }),
-        ),
-        (
-            "subnormal-distance-normal-wrong-direction",
-            with(&|c| {
-                c.kin.dx = -1e-170;
-                c.kin.dy = 0.0;
-            }),
-        ),
         (
             "tiny-diameter-misses-overlap",
             with(&|c| {

@@ -49,6 +49,8 @@ pub trait Real:
     const EPSILON: Self;
     /// The largest finite value.
     const MAX: Self;
+    /// The smallest positive normal value (below it floats are subnormal and lose precision).
+    const MIN_POSITIVE: Self;
     /// Number of bits in the representation (32 or 64).
     const BITS: u32;
 
@@ -124,6 +126,7 @@ macro_rules! real_common {
         const PI: Self = core::f64::consts::PI as $t;
         const EPSILON: Self = <$t>::EPSILON;
         const MAX: Self = <$t>::MAX;
+        const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
         const BITS: u32 = $bits;
         #[inline]
         fn from_f64(x: f64) -> Self {

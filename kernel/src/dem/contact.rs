@@ -50,6 +50,7 @@
 //! ## Totality
 //!
 //! [`contact`] is a pure function defined for every input: coincident centres take n = (1, 0);
+//! distances so small that their squares underflow use `hypot`, so that n stays a unit vector;
 //! non-touching pairs return `None`; non-finite input gives non-finite output but no panic.
 //! [`contact_checked`] adds input and output checks and returns a typed error instead.
 
@@ -109,12 +110,20 @@ pub fn contact<R: Real, M: Model>(
     if !(r2 < p.diameter * p.diameter) {
         return None;
     }
-    let r = r2.sqrt();
-    let (nx, ny) = if r > R::ZERO {
+    // Below MIN_POSITIVE / EPSILON a square in r2 may have underflowed into the subnormals and
+    // lost precision (|n| would then not be 1, found by the fuzzer in f32): hypot instead.
+    // (There, too, divide by r: 1 / r can overflow where d / r cannot.)
+    let (r, nx, ny) = if r2 >= R::MIN_POSITIVE / R::EPSILON {
+        let r = r2.sqrt();
         let inv_r = R::ONE / r;
-        (k.dx * inv_r, k.dy * inv_r)
+        (r, k.dx * inv_r, k.dy * inv_r)
     } else {
-        (R::ONE, R::ZERO)
+        let r = k.dx.hypot(k.dy);
+        if r > R::ZERO {
+            (r, k.dx / r, k.dy / r)
+        } else {
+            (r, R::ONE, R::ZERO)
+        }
     };
     let overlap = p.diameter - r;
     let v_n = k.dvx * nx + k.dvy * ny;
