@@ -469,12 +469,12 @@ fn head_on_restitution_in_f32() {
 fn oblique_restitution_in_f32() {
     // collision::experiment at speed 1, AB2, cot(gamma) = 1e4 (sticking), 1 (crossover
     // region), 0.3 (sliding). Measured libm: |de| <= 8.3e-4, |dbeta| <= 1.9e-4 (largest at
-    // cot 0.3 and 1); the normal part is the head-on round-off at the normal speed |G_n| (the
-    // estimate, measured 0.1-0.9 of it), the tangential one the same at |G|. With micromath the
-    // experiment's hypot (approximate sqrt) sets the impact up at a speed up to 6.07% off
-    // (|G| is computed with the same hypot, so the ratios stay consistent), which moves e and
-    // beta by 6.07% of their speed dependence (measured here in f64 between speed 1 and 0.01:
-    // 0.016 in beta at cot 1, so 1e-3; measured 1.0e-3).
+    // cot 0.3 and 1). The model: e suffers the head-on round-off at the normal speed |G_n|
+    // (measured 0.05-1.0 of the estimate), beta the same at |G| (measured <= 0.7 of it); assert
+    // twice that. With micromath the experiment's hypot (approximate sqrt) sets the impact up
+    // at a speed up to 6.07% off (|G| is computed with the same hypot, so the ratios stay
+    // consistent), which moves e and beta by 6.07% of their speed dependence, measured here in
+    // f64 between speed 1 and 0.01 (0.016 in beta at cot 1: 1e-3; measured 1.0e-3).
     for spt in [50.0, 200.0] {
         for cot in [1e4, 1.0, 0.3] {
             let (e64, b64) = oblique::<f64>(spt, 1.0, cot);
@@ -525,7 +525,7 @@ fn elastic_gas_energy_in_f32() {
     );
     // At t_c/200 the round-off dominates: the round-off part sqrt(rms32^2 - rms64^2) measured
     // 1.7-3.0 sqrt(N) u (3.3 at t_c/800): f32 is 2-5 times worse than f64 here and does not
-    // improve with dt (at t_c/800 it is 1.4-3.9e-5, 30-90 times f64's). Assert
+    // improve with dt (at t_c/800 it is 1.4-3.9e-5, 55-95 times f64's). Assert
     // rms32 < rms64 + 6 sqrt(N) u per seed (the different trajectories move rms64 by ~1e-6,
     // 5% of the bound).
     for seed in 1..=3 {
@@ -545,8 +545,9 @@ fn shear_statistics_in_f32_match_f64() {
     // rounding the initial state, 5e-3 after 3,000 steps, 0.35 after 10,000, 3.2 after 20,000),
     // so no trajectory is compared. Instead two independent ensembles, f64 seeds 1-6 and f32
     // seeds 7-12, 3,000 steps of the 400-disc shear cell: the mean energy in four windows and
-    // u_x, theta in eight slabs over the second half. f32's round-off (~1e-4 relative per
-    // contact, above) is far below the run-to-run spread (~2% in E, ~0.05 in u_x), so every
+    // u_x, theta in eight slabs over the second half. f32's round-off per collision (~2e-3 in e
+    // at normal speed 1 for x up to 51 by the estimate above, mostly random) moves the fields far
+    // less than the run-to-run spread (~2% in E, ~0.05 in u_x), so every
     // field must agree within 4 standard errors of the difference: Student's t with 10 degrees
     // of freedom exceeds 4 with probability 0.25%, and the seeds are fixed, so this is a
     // deterministic check of "indistinguishable at this sample size" (measured: max |z| in
@@ -604,7 +605,7 @@ fn print_precision_tables() {
             }
         }
     }
-    println!("elastic gas, t in [0, 2]: | dt | seed | f64 rms | f32 rms | f64 final | f32 final | sqrt(N) eps |");
+    println!("elastic gas, t in [0, 2]: | dt | seed | f64 rms | f32 rms | f64 final | f32 final | sqrt(N) u |");
     for spt in [50.0, 200.0, 800.0] {
         for seed in 1..=3 {
             let (r64, l64) = gas::<f64>(spt, seed, 2.0);
