@@ -20,10 +20,10 @@ use granshear_kernel::Real;
 /// Whether the kernel's f32 goes through micromath. Detected from the arithmetic rather than
 /// from a cfg, so that both `--features micromath` (this crate's) and
 /// `--features granshear-kernel/micromath` (which this crate cannot see as a cfg) assert the
-/// bounds of the backend actually compiled in: micromath's hypot uses its approximate sqrt and
-/// gives 1.5 for hypot(1, 1), libm's gives sqrt(2) correctly rounded.
+/// bounds of the backend actually compiled in: micromath's sin(1) is 0.8421678, 7e-4 from the
+/// correctly rounded 0.84147096 that libm gives.
 fn micromath() -> bool {
-    <f32 as Real>::hypot(1.0, 1.0) != core::f32::consts::SQRT_2
+    (<f32 as Real>::sin(1.0) - 0.841_470_96).abs() > 1e-6
 }
 
 /// The f32 backend of this build.

@@ -240,9 +240,10 @@ impl Real for f32 {
     }
 }
 
-/// `f32` through micromath's fast approximations (feature `micromath`). `sqrt` stays exact
-/// (libm), since the contact law's geometry depends on it and an exact sqrt costs one instruction
-/// on an FPU.
+/// `f32` through micromath's fast approximations (feature `micromath`). `sqrt` and `hypot` stay
+/// libm's (correctly rounded and accurate), since the contact law's geometry depends on them
+/// (micromath's `hypot` uses its approximate sqrt, up to 6% high: |n| would not be 1) and an
+/// exact sqrt costs one instruction on an FPU.
 #[cfg(feature = "micromath")]
 impl Real for f32 {
     real_common!(f32, 32);
@@ -284,7 +285,7 @@ impl Real for f32 {
     }
     #[inline]
     fn hypot(self, y: Self) -> Self {
-        micromath::F32Ext::hypot(self, y)
+        libm::hypotf(self, y)
     }
 }
 
