@@ -67,8 +67,9 @@
 //! subnormal or zero, `0 < |d| < 2^-511` in f64 and `2^-63` in f32, once gave a normal of the
 //! wrong length (|n| = 0.9 for d = (2e-162, 0); |n| = 1.1 in f32 for d ~ 4e-23, which let the
 //! sliding spring grow beyond |u_t| + |v| dt, found by CI's exploratory fuzzing) or direction
-//! ((1, 0) for d = (-1e-170, 0)); the kernel now takes |d| from `hypot` there, and the cases
-//! are seeds.)
+//! ((1, 0) for d = (-1e-170, 0)), and, where |d| itself is subnormal, a normal 1 + 2e-14 long;
+//! the kernel now lifts such d by an exact power of two and takes |d| from `hypot`, and the
+//! cases are seeds or regressions.)
 
 // `ensure!(a <= b, ..)` fails on NaN on purpose; clippy reads the negation inside as `a > b`.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -445,11 +446,20 @@ fn geometry(dx: f64, dy: f64, d: f64, precision: Precision) -> Geometry {
     };
     let m = dx.abs().max(dy.abs());
     let coincident = m == 0.0;
-    let r = dx.hypot(dy);
+    // Tiny (subnormal) d: normalise a copy lifted by an exact power of two, or |n| would carry
+    // the subnormal's lost precision (up to ~1e-13 here).
+    let lift = if m < 2f64.powi(-500) {
+        2f64.powi(600)
+    } else {
+        1.0
+    };
+    let (lx, ly) = (dx * lift, dy * lift);
+    let rl = lx.hypot(ly);
+    let r = rl / lift;
     let n = if coincident {
         (1.0, 0.0)
     } else {
-        (dx / r, dy / r)
+        (lx / rl, ly / rl)
     };
     Geometry {
         r,

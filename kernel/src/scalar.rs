@@ -51,6 +51,9 @@ pub trait Real:
     const MAX: Self;
     /// The smallest positive normal value (below it floats are subnormal and lose precision).
     const MIN_POSITIVE: Self;
+    /// An exact power of two (2^600 for f64, 2^100 for f32) that lifts any value below
+    /// sqrt(MIN_POSITIVE / EPSILON) out of the subnormals without overflowing.
+    const TINY_SCALE: Self;
     /// Number of bits in the representation (32 or 64).
     const BITS: u32;
 
@@ -118,7 +121,7 @@ pub trait Real:
 }
 
 macro_rules! real_common {
-    ($t:ty, $bits:expr) => {
+    ($t:ty, $bits:expr, $tiny_scale:expr) => {
         const ZERO: Self = 0.0;
         const ONE: Self = 1.0;
         const HALF: Self = 0.5;
@@ -127,6 +130,7 @@ macro_rules! real_common {
         const EPSILON: Self = <$t>::EPSILON;
         const MAX: Self = <$t>::MAX;
         const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
+        const TINY_SCALE: Self = $tiny_scale;
         const BITS: u32 = $bits;
         #[inline]
         fn from_f64(x: f64) -> Self {
@@ -152,7 +156,7 @@ macro_rules! real_common {
 }
 
 impl Real for f64 {
-    real_common!(f64, 64);
+    real_common!(f64, 64, f64::from_bits((1023 + 600) << 52));
     #[inline]
     fn sqrt(self) -> Self {
         libm::sqrt(self)
@@ -197,7 +201,7 @@ impl Real for f64 {
 
 #[cfg(not(feature = "micromath"))]
 impl Real for f32 {
-    real_common!(f32, 32);
+    real_common!(f32, 32, f32::from_bits((127 + 100) << 23));
     #[inline]
     fn sqrt(self) -> Self {
         libm::sqrtf(self)
@@ -246,7 +250,7 @@ impl Real for f32 {
 /// exact sqrt costs one instruction on an FPU.
 #[cfg(feature = "micromath")]
 impl Real for f32 {
-    real_common!(f32, 32);
+    real_common!(f32, 32, f32::from_bits((127 + 100) << 23));
     #[inline]
     fn sqrt(self) -> Self {
         libm::sqrtf(self)
@@ -298,6 +302,12 @@ mod tests {
         assert_eq!(Real::abs(-2.5f64), 2.5);
         assert_eq!(Real::abs(-0.0f64).to_bits(), 0.0f64.to_bits());
         assert_eq!(Real::abs(-2.5f32), 2.5);
+    }
+
+    #[test]
+    fn the_tiny_scale_is_the_power_of_two_it_claims() {
+        assert_eq!(<f64 as Real>::TINY_SCALE, 2f64.powi(600));
+        assert_eq!(<f32 as Real>::TINY_SCALE, 2f32.powi(100));
     }
 
     #[test]

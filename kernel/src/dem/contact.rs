@@ -50,7 +50,8 @@
 //! ## Totality
 //!
 //! [`contact`] is a pure function defined for every input: coincident centres take n = (1, 0);
-//! distances so small that their squares underflow use `hypot`, so that n stays a unit vector;
+//! distances so small that their squares underflow are lifted by an exact power of two and use
+//! `hypot`, so that n stays a unit vector to rounding;
 //! non-touching pairs return `None`; non-finite input gives non-finite output but no panic.
 //! [`contact_checked`] adds input and output checks and returns a typed error instead.
 
@@ -111,18 +112,20 @@ pub fn contact<R: Real, M: Model>(
         return None;
     }
     // Below MIN_POSITIVE / EPSILON a square in r2 may have underflowed into the subnormals and
-    // lost precision (|n| would then not be 1, found by the fuzzer in f32): hypot instead.
-    // (There, too, divide by r: 1 / r can overflow where d / r cannot.)
+    // lost precision, and so may |d| itself (|n| would then not be 1; found by the fuzzer, in
+    // f32 and in f64): lift d by an exact power of two, take the normal there from hypot, and
+    // scale |d| back.
     let (r, nx, ny) = if r2 >= R::MIN_POSITIVE / R::EPSILON {
         let r = r2.sqrt();
         let inv_r = R::ONE / r;
         (r, k.dx * inv_r, k.dy * inv_r)
     } else {
-        let r = k.dx.hypot(k.dy);
-        if r > R::ZERO {
-            (r, k.dx / r, k.dy / r)
+        let (sx, sy) = (k.dx * R::TINY_SCALE, k.dy * R::TINY_SCALE);
+        let rs = sx.hypot(sy);
+        if rs > R::ZERO {
+            (rs / R::TINY_SCALE, sx / rs, sy / rs)
         } else {
-            (r, R::ONE, R::ZERO)
+            (R::ZERO, R::ONE, R::ZERO)
         }
     };
     let overlap = p.diameter - r;
