@@ -880,7 +880,12 @@ fn check_tangential<R: Real>(
         // The history moved by v_t dt times a fraction of the step in [0, 1].
         let du = u_new - u_old;
         let step = v_t.abs() * x(dt);
-        let tol_u = 2.0 * e * (u_new.abs() + u_old.abs()) + 4.0 * e * big_v * x(dt) + 4.0 * den;
+        // (v_t itself carries an absolute rounding error of a few subnormal units, which the
+        // step multiplies by dt: 4 den dt, visible only for absurd dt; found by the fuzzer at
+        // dt = f32::MAX with a subnormal spin.)
+        let tol_u = 2.0 * e * (u_new.abs() + u_old.abs())
+            + 4.0 * e * big_v * x(dt)
+            + 4.0 * den * (1.0 + x(dt));
         ensure!(
             le(-du * v_t.signum(), tol_u) && le(du.abs(), step + tol_u),
             "history moved by {du:e}, not a fraction of v_t dt = {:e}",
