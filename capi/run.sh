@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Builds the C API's static library (release), compiles capi/examples/golden.c against it with
+# gcc, runs it, and fails unless its state hash equals the one tests/golden.rs pins for
+# frictional_ab2_walls (read from that file, so the two cannot drift apart).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+want="$(awk '/fn frictional_ab2_walls/ {f = 1} f && /0x[0-9a-f_]+/ {
+  match($0, /0x[0-9a-f_]+/); s = substr($0, RSTART, RLENGTH); gsub(/_/, "", s); print s; exit }' \
+  tests/golden.rs)"
+[ -n "$want" ] || { echo "capi/run.sh: no golden hash for frictional_ab2_walls in tests/golden.rs"; exit 1; }
+
+cargo build --release -p granshear-capi
+target_dir="$(cargo metadata --format-version 1 --no-deps | sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')"
+lib="$target_dir/release/libgranshear_capi.a"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+gcc -std=c11 -O2 -Wall -Wextra -Werror -Icapi/include capi/examples/golden.c "$lib" \
+  -lpthread -ldl -lm -o "$out/golden"
+start="$(date +%s.%N)"
+"$out/golden" | tee "$out/stdout"
+end="$(date +%s.%N)"
+got="$(sed -n 's/^state hash \(0x[0-9a-f]*\)$/\1/p' "$out/stdout")"
+awk -v a="$start" -v b="$end" 'BEGIN { printf "C program: %.2f s\n", b - a }'
+if [ "$got" != "$want" ]; then
+  echo "capi/run.sh: the C program's hash ${got:-(none)} differs from tests/golden.rs's $want"
+  exit 1
+fi
+echo "capi/run.sh: the C program's hash equals tests/golden.rs's ($want)"
