@@ -294,9 +294,14 @@ impl<R: Real> Coefficients<R> {
         }
     }
 
-    /// Collisional dissipation (5.50):
+    /// Collisional dissipation (5.50), as printed:
     /// `chi = (1 - e^2)/(4 sqrt(2 pi)) nu^2 g theta^(1/2) [4 theta - 3 sqrt(pi/2) theta^(1/2) div u]`.
     /// For div u = 0 this is `(1 - e) eta(nu) theta^(3/2)` (6.12).
+    ///
+    /// Warning: the DEM (tests/uniform_shear.rs) and the 2D hard-disc collision integral both
+    /// give twice this at div u = 0, `(1 - e^2) sqrt(2/pi) nu^2 g theta^(3/2)` (docs/RESULTS.md,
+    /// "Uniform shear"); the printed form is kept until the theory's results are redone with
+    /// the correction.
     #[inline]
     pub fn chi(&self, nu: R, theta: R, div_u: R) -> R {
         let f = R::from_f64;

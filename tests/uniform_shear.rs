@@ -1,0 +1,118 @@
+//! The DEM's stress in homogeneous simple shear against the kinetic theory's uniform shear
+//! (theory::uniform, thesis (7.1)): smooth discs (no rotation, so the theory takes the bare e of
+//! the contact law) sheared by Lees-Edwards boundaries in a box small enough to stay homogeneous.
+//! The measured shear rate, temperature and stresses are compared with the theory at the same
+//! area fraction and shear rate, and the energy balance (viscous heating -P_xy a against the
+//! theory's dissipation chi (5.50) at the measured temperature) is checked: the DEM dissipates
+//! twice what (5.50) says (docs/RESULTS.md, "Uniform shear").
+//!
+//! Slow (a million steps per case): `cargo test --release -p granshear-tests --test
+//! uniform_shear -- --ignored --nocapture`; the numbers are in docs/RESULTS.md.
+
+use granshear_kernel::collision::normal::NormalContact;
+use granshear_kernel::dem::stress::StressSums;
+use granshear_kernel::dem::{Boundary, Scene, Sim, Smooth};
+use granshear_kernel::rng::Rng;
+use granshear_kernel::theory::coeffs::Coefficients;
+use granshear_kernel::theory::uniform::UniformShear;
+use granshear_tests::{storage_for, ProfileStorage, StressStorage};
+
+/// Particle density m / (pi sigma^2 / 4): DEM stress / RHO_P = the theory's (README).
+const RHO_P: f64 = 4.0 / std::f64::consts::PI;
+
+/// What one case measured: (nu, shear rate, theta, P_yy, P_xy, P_xx) in theory units.
+struct Measured {
+    nu: f64,
+    a: f64,
+    theta: f64,
+    p_yy: f64,
+    p_xy: f64,
+    p_xx: f64,
+}
+
+/// `n` smooth discs in an `l` x `l` Lees-Edwards box at U/2 = 1 (shear rate 2/l): `warm` steps
+/// to the steady state, then `samples` snapshots `every` steps apart, 20 slabs.
+fn shear(l: f64, n: usize, warm: u64, samples: u32, every: u64) -> Measured {
+    let mut scene = Scene::<f64>::thesis();
+    scene.particles = n;
+    scene.width = l;
+    scene.height = l;
+    scene.boundary = Boundary::LeesEdwards { speed: 1.0 };
+    let mut st = storage_for::<Smooth>(&scene, 16);
+    let mut sim = Sim::<f64, Smooth>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
+    sim.randomize(&mut Rng::new(41), 1.0).unwrap();
+    sim.run(warm).unwrap();
+    let bins = 20;
+    let (mut ps, mut ss) = (ProfileStorage::new(bins), StressStorage::new(bins));
+    let (mut prof, mut stress): (_, StressSums<'_, f64>) = (ps.sums(), ss.sums());
+    for _ in 0..samples {
+        sim.run(every).unwrap();
+        prof.accumulate(&sim);
+        stress.accumulate(&sim);
+    }
+    let slabs: Vec<_> = (0..bins)
+        .map(|k| (prof.slab(k, l, l, 1.0, 0.125), stress.slab(k, l, l, 1.0)))
+        .collect();
+    let mean = |f: &dyn Fn(usize) -> f64| (0..bins).map(f).sum::<f64>() / bins as f64;
+    // Shear rate: least squares of u_x against y.
+    let (my, mu) = (mean(&|k| slabs[k].0.y), mean(&|k| slabs[k].0.ux));
+    let sxy = mean(&|k| (slabs[k].0.y - my) * (slabs[k].0.ux - mu));
+    let syy = mean(&|k| (slabs[k].0.y - my).powi(2));
+    Measured {
+        nu: n as f64 * std::f64::consts::FRAC_PI_4 / (l * l),
+        a: sxy / syy,
+        theta: mean(&|k| slabs[k].0.theta),
+        p_yy: mean(&|k| slabs[k].1.yy) / RHO_P,
+        p_xy: mean(&|k| slabs[k].1.xy) / RHO_P,
+        p_xx: mean(&|k| slabs[k].1.xx) / RHO_P,
+    }
+}
+
+#[test]
+#[ignore = "a million steps per case; run in release, numbers in docs/RESULTS.md"]
+fn homogeneous_shear_against_the_uniform_shear_theory() {
+    let p = Scene::<f64>::thesis().contact;
+    let e = NormalContact::new(p.k_n, p.eta_n, 0.5).unwrap().e;
+    let c = Coefficients::new(e).unwrap();
+    println!("bare e = {e:.6}; theory units (stress / rho_p)");
+    println!("| nu | a (DEM) | theta DEM | theta theory | P_yy DEM | P_yy theory | P_xy DEM | P_xy theory (at theta DEM) | heating / chi(theta DEM) | P_xx / P_yy DEM |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    let mut ratios = Vec::new();
+    for (l, n) in [(40.0, 102), (40.0, 204), (30.0, 229)] {
+        let m = shear(l, n, 400_000, 600, 1_000);
+        let t = UniformShear::from_shear_rate(&c, m.nu, m.a);
+        let mu = c.at(m.nu).mu.v;
+        let tau_at = -mu * m.theta.sqrt() * m.a / 2.0;
+        let ratio = -m.p_xy * m.a / c.chi(m.nu, m.theta, 0.0);
+        ratios.push((m.p_xy / tau_at, ratio));
+        println!(
+            "| {:.3} | {:.5} | {:.4e} | {:.4e} | {:.4e} | {:.4e} | {:+.4e} | {:+.4e} | {:.3} | {:.3} |",
+            m.nu,
+            m.a,
+            m.theta,
+            t.theta,
+            m.p_yy,
+            t.p_yy,
+            m.p_xy,
+            tau_at,
+            ratio,
+            m.p_xx / m.p_yy
+        );
+    }
+    for (visc, heat) in ratios {
+        // The viscosity at the measured temperature: first-order Chapman-Enskog at e = 0.885
+        // is good to ~10-20% in dilute uniform shear.
+        assert!(
+            (visc - 1.0).abs() < 0.25,
+            "P_xy / theory at theta DEM = {visc}"
+        );
+        // The energy balance: viscous heating -P_xy a equals the DEM's dissipation, which is
+        // twice (5.50) as printed (docs/RESULTS.md): the 2D hard-disc collision integral gives
+        // (1 - e^2) sqrt(2/pi) nu^2 g theta^(3/2), twice (5.50)'s 1/sqrt(2 pi). Measured 2.0-2.3
+        // (soft discs, the onset of clustering at nu = 0.1): within 20% of 2, far from 1.
+        assert!(
+            (heat / 2.0 - 1.0).abs() < 0.2,
+            "heating / chi(5.50) = {heat}"
+        );
+    }
+}
