@@ -6,8 +6,9 @@
 //! theory's dissipation chi (5.50) at the measured temperature) is checked: the DEM dissipates
 //! twice what (5.50) says (docs/RESULTS.md, "Uniform shear").
 //!
-//! Slow (a million steps per case): `cargo test --release -p granshear-tests --test
-//! uniform_shear -- --ignored --nocapture`; the numbers are in docs/RESULTS.md.
+//! The shear cases are slow (a million steps each): `cargo test --release -p granshear-tests
+//! --test uniform_shear -- --ignored --nocapture`; the free-cooling case (Haff's law) runs by
+//! default. The numbers are in docs/RESULTS.md.
 
 use granshear_kernel::collision::normal::NormalContact;
 use granshear_kernel::dem::stress::StressSums;
@@ -115,4 +116,57 @@ fn homogeneous_shear_against_the_uniform_shear_theory() {
             "heating / chi(5.50) = {heat}"
         );
     }
+}
+
+/// Haff's law, a second and shear-free DEM measurement of the dissipation: a homogeneously
+/// cooling gas of smooth discs obeys (1/2) nu dtheta/dt = -chi, i.e. with chi = C nu^2 g
+/// theta^(3/2), 1/sqrt(theta) grows linearly at the rate C nu g. The measured C is compared with
+/// (5.50)'s (1 - e^2)/sqrt(2 pi) and with the collision integral's (1 - e^2) sqrt(2/pi).
+#[test]
+fn free_cooling_dissipates_twice_the_printed_chi() {
+    use granshear_kernel::dem::observe::energies;
+    use granshear_kernel::theory::coeffs::radial;
+    let p = Scene::<f64>::thesis().contact;
+    let e = NormalContact::new(p.k_n, p.eta_n, 0.5).unwrap().e;
+    let (l, n) = (40.0, 204);
+    let mut scene = Scene::<f64>::thesis();
+    scene.particles = n;
+    scene.width = l;
+    scene.height = l;
+    scene.boundary = Boundary::LeesEdwards { speed: 0.0 };
+    let mut st = storage_for::<Smooth>(&scene, 16);
+    let mut sim = Sim::<f64, Smooth>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
+    sim.randomize(&mut Rng::new(43), 1.0).unwrap();
+    let nu = n as f64 * std::f64::consts::FRAC_PI_4 / (l * l);
+    // theta = <|c|^2> (the mean velocity stays zero: momentum is conserved).
+    let theta = |s: &Sim<'_, f64, Smooth>| 2.0 * energies(s).translational / n as f64;
+    // 1/sqrt(theta) against t over t = 0..30, sampled every 1,000 steps; least-squares slope.
+    let (mut ts, mut ys) = (vec![], vec![]);
+    while sim.clock().time < 30.0 {
+        ts.push(sim.clock().time);
+        ys.push(1.0 / theta(&sim).sqrt());
+        sim.run(1000).unwrap();
+    }
+    let k = ts.len() as f64;
+    let (mt, my) = (ts.iter().sum::<f64>() / k, ys.iter().sum::<f64>() / k);
+    let slope = ts
+        .iter()
+        .zip(&ys)
+        .map(|(t, y)| (t - mt) * (y - my))
+        .sum::<f64>()
+        / ts.iter().map(|t| (t - mt).powi(2)).sum::<f64>();
+    let c_measured = slope / (nu * radial(nu).v);
+    let printed = (1.0 - e * e) / (2.0 * std::f64::consts::PI).sqrt();
+    let integral = (1.0 - e * e) * (2.0 / std::f64::consts::PI).sqrt();
+    println!(
+        "free cooling, nu = {nu:.3}, e = {e:.4}: C measured {c_measured:.4}, (5.50) {printed:.4}, collision integral {integral:.4}; theta {:.3} -> {:.3}",
+        1.0 / ys[0].powi(2),
+        1.0 / ys[ys.len() - 1].powi(2)
+    );
+    // Soft discs and statistics of 204 discs: within 15% of the collision integral, and so
+    // nearly twice (5.50).
+    assert!(
+        (c_measured / integral - 1.0).abs() < 0.15,
+        "C = {c_measured}"
+    );
 }
