@@ -105,20 +105,16 @@ impl<'a, R: Real> ProfileSums<'a, R> {
     /// Zeroed sums over `bins` slabs carved from one caller buffer, or `None` if it is shorter
     /// than [`buffer_len`](Self::buffer_len).
     pub fn from_buffer(buffer: &'a mut [R], bins: usize) -> Option<Self> {
-        let buffer = buffer.get_mut(..Self::buffer_len(bins))?;
-        let mut parts = buffer.chunks_exact_mut(bins.max(1));
-        let mut next = || parts.next().unwrap_or(&mut []);
-        let mut sums = Self {
-            count: next(),
-            vx: next(),
-            vy: next(),
-            v2: next(),
-            spin: next(),
-            spin2: next(),
+        let [count, vx, vy, v2, spin, spin2] = slab_slices(buffer, bins)?;
+        Some(Self {
+            count,
+            vx,
+            vy,
+            v2,
+            spin,
+            spin2,
             snapshots: 0,
-        };
-        sums.clear();
-        Some(sums)
+        })
     }
 
     /// Zeroes the sums.
@@ -162,11 +158,9 @@ impl<'a, R: Real> ProfileSums<'a, R> {
         let scale = R::from_u32(bins as u32) / height;
         let y0 = -height * R::HALF;
         for (i, (&[_, y], &[vx, vy])) in p.pos.iter().zip(p.vel).enumerate() {
-            let k = ((y - y0) * scale).floor().to_f64();
-            if !(k >= 0.0 && k < bins as f64) {
+            let Some(k) = slab_of((y - y0) * scale, bins) else {
                 continue;
-            }
-            let k = k as usize;
+            };
             self.count[k] += R::ONE;
             self.vx[k] += vx;
             self.vy[k] += vy;
@@ -210,6 +204,24 @@ impl<'a, R: Real> ProfileSums<'a, R> {
             theta_rot: i_over_m * (self.spin2[k] * inv - omega * omega).max(R::ZERO),
         }
     }
+}
+
+/// The slab of a position `u` in slab units (slab k spans [k, k + 1)), if inside 0..bins.
+pub(crate) fn slab_of<R: Real>(u: R, bins: usize) -> Option<usize> {
+    let k = u.floor().to_f64();
+    (k >= 0.0 && k < bins as f64).then_some(k as usize)
+}
+
+/// `K` zeroed slices of `bins` reals each from the front of `buffer` (the per-slab sums of a
+/// profile), or `None` if it holds fewer than `K * bins`.
+pub(crate) fn slab_slices<R: Real, const K: usize>(
+    buffer: &mut [R],
+    bins: usize,
+) -> Option<[&mut [R]; K]> {
+    let buffer = buffer.get_mut(..K.checked_mul(bins)?)?;
+    buffer.fill(R::ZERO);
+    let mut parts = buffer.chunks_exact_mut(bins.max(1));
+    Some(core::array::from_fn(|_| parts.next().unwrap_or(&mut [])))
 }
 
 /// FNV-1a over every disc's identity and the bits of its position, velocity and spin (in

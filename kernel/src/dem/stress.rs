@@ -25,6 +25,7 @@
 
 use super::boundary::Boundary;
 use super::model::Model;
+use super::observe::{slab_of, slab_slices};
 use super::sim::Sim;
 use crate::Real;
 
@@ -82,24 +83,20 @@ impl<'a, R: Real> StressSums<'a, R> {
     /// Zeroed sums over `bins` slabs carved from one caller buffer, or `None` if it is shorter
     /// than [`buffer_len`](Self::buffer_len).
     pub fn from_buffer(buffer: &'a mut [R], bins: usize) -> Option<Self> {
-        let buffer = buffer.get_mut(..Self::buffer_len(bins))?;
-        let mut parts = buffer.chunks_exact_mut(bins.max(1));
-        let mut next = || parts.next().unwrap_or(&mut []);
-        let mut sums = Self {
-            count: next(),
-            vx: next(),
-            vy: next(),
-            vxx: next(),
-            vxy: next(),
-            vyy: next(),
-            cxx: next(),
-            cxy: next(),
-            cyx: next(),
-            cyy: next(),
+        let [count, vx, vy, vxx, vxy, vyy, cxx, cxy, cyx, cyy] = slab_slices(buffer, bins)?;
+        Some(Self {
+            count,
+            vx,
+            vy,
+            vxx,
+            vxy,
+            vyy,
+            cxx,
+            cxy,
+            cyx,
+            cyy,
             snapshots: 0,
-        };
-        sums.clear();
-        Some(sums)
+        })
     }
 
     fn slices(&mut self) -> [&mut [R]; 10] {
@@ -221,12 +218,6 @@ impl<'a, R: Real> StressSums<'a, R> {
             kinetic,
         }
     }
-}
-
-/// The slab of a position `u` in slab units (slab k spans [k, k + 1)), if inside 0..bins.
-fn slab_of<R: Real>(u: R, bins: usize) -> Option<usize> {
-    let k = u.floor().to_f64();
-    (k >= 0.0 && k < bins as f64).then_some(k as usize)
 }
 
 /// Distributes weight 1 over the slabs the segment between `a` and `b` (slab units) crosses,
