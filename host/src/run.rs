@@ -50,6 +50,16 @@ pub const RESULTS: [&str; 7] = [
     "checkpoint.postcard",
 ];
 
+/// The columns of `energy.csv`.
+pub const ENERGY_COLUMNS: [&str; 6] = [
+    "t",
+    "e_trans",
+    "e_rot",
+    "e_total",
+    "wall_lo_ux",
+    "wall_hi_ux",
+];
+
 /// The columns of `contacts.csv`.
 pub const CONTACT_COLUMNS: [&str; 6] = [
     "t",
@@ -461,18 +471,7 @@ pub fn simulate<M: Model>(
         every(o.dump_interval, dt),
     );
     let mut w = Writers {
-        energy: csv_writer(
-            dir,
-            "energy.csv",
-            &[
-                "t",
-                "e_trans",
-                "e_rot",
-                "e_total",
-                "wall_lo_ux",
-                "wall_hi_ux",
-            ],
-        )?,
+        energy: csv_writer(dir, "energy.csv", &ENERGY_COLUMNS)?,
         profiles: csv_writer(
             dir,
             "profiles.csv",
@@ -721,18 +720,7 @@ dump_interval = 1.0
         // t = 0: a Maxwellian of theta = <|c|^2> = 1 has e_trans = N theta / 2 up to sampling
         // error (relative sd sqrt(1/N) for the 2N Gaussian components, mean removed), no spin,
         // walls at rest.
-        let e = read_columns(
-            &out.join("energy.csv"),
-            &[
-                "t",
-                "e_trans",
-                "e_rot",
-                "e_total",
-                "wall_lo_ux",
-                "wall_hi_ux",
-            ],
-        )
-        .unwrap();
+        let e = read_columns(&out.join("energy.csv"), &ENERGY_COLUMNS).unwrap();
         let n = 200.0;
         assert_eq!(e.get("t")[0], 0.0);
         let e0 = e.get("e_trans")[0];

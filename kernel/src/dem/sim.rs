@@ -188,9 +188,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 }
             }
         }
-        for (i, row) in start.windows(2).enumerate() {
-            self.b.owner[row[0] as usize..row[1] as usize].fill(i as u32);
-        }
+        fill_owners(start, self.b.owner);
         Ok(())
     }
 
@@ -551,10 +549,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 new_hist[..pairs].fill(R::ZERO);
             }
         }
-        // The row of every entry, for the flat pair loop.
-        for (i, row) in new_start[..=n].windows(2).enumerate() {
-            b.owner[row[0] as usize..row[1] as usize].fill(i as u32);
-        }
+        fill_owners(&new_start[..=n], b.owner);
         self.clock.list = new as u8;
         self.clock.list_valid = true;
         self.clock.displacement = R::ZERO;
@@ -1097,6 +1092,15 @@ fn invert_order<R>(b: &mut Buffers<'_, R>, list: usize, n: usize) {
     let inverse = &mut b.partner[list];
     for (k, &o) in b.cell_of[..n].iter().enumerate() {
         inverse[o as usize] = k as u32;
+    }
+}
+
+/// Writes the row of every entry of the list with row starts `start` into `owner`, for the flat
+/// pair loop. The rows must be increasing and inside `owner` (the rebuild's and
+/// `check_resumed`'s invariant).
+fn fill_owners(start: &[u32], owner: &mut [u32]) {
+    for (i, row) in start.windows(2).enumerate() {
+        owner[row[0] as usize..row[1] as usize].fill(i as u32);
     }
 }
 
