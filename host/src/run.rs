@@ -71,7 +71,7 @@ pub const CONTACT_COLUMNS: [&str; 6] = [
 ];
 
 /// The length of `granshear` without arguments: the default scene for 500 time units
-/// (0.6 M steps; 18 s on a free core of the project's machine, docs/PERFORMANCE.md).
+/// (0.6 M steps; about 19 s on a free core of the project's machine, docs/PERFORMANCE.md).
 pub const DEFAULT_LENGTH: f64 = 500.0;
 
 /// Options of `granshear run`.
