@@ -1,6 +1,7 @@
 //! Dispersion scans, channel heights and shearing (Kelvin) modes (thesis sec. 7.3-7.4).
 
 use granshear_kernel::solve::ode::OdeOptions;
+use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::stability::channel::{channel_modes, critical_height};
 use granshear_kernel::theory::stability::dispersion::{
     growth, most_unstable, unstable_bands, Scan, ScanError,
@@ -16,7 +17,10 @@ use granshear_kernel::theory::stability::{
 };
 
 fn coeffs(nu0: f64, e: f64, theta0: f64, v: Variant) -> Coefficients<f64> {
-    Coefficients::new(&BaseState::new(nu0, e, theta0).unwrap(), v)
+    Coefficients::new(
+        &BaseState::new(nu0, e, theta0, CoefficientSet::Printed).unwrap(),
+        v,
+    )
 }
 
 #[test]

@@ -6,6 +6,7 @@
 //! fluxes (so the chain rule through p(nu), mu(nu), ... is never written by hand here), and the
 //! central difference in eps is compared with L X_hat column by column.
 
+use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::coeffs::Coefficients as Jr;
 use granshear_kernel::theory::stability::dispersion::spectrum;
 use granshear_kernel::theory::stability::eigen::char_poly;
@@ -17,7 +18,16 @@ const PI: f64 = core::f64::consts::PI;
 const E: f64 = 0.798;
 
 fn coeffs(nu0: f64, e: f64, theta0: f64) -> (BaseState<f64>, Coefficients<f64>) {
-    let b = BaseState::new(nu0, e, theta0).unwrap();
+    coeffs_of(nu0, e, theta0, CoefficientSet::Printed)
+}
+
+fn coeffs_of(
+    nu0: f64,
+    e: f64,
+    theta0: f64,
+    set: CoefficientSet,
+) -> (BaseState<f64>, Coefficients<f64>) {
+    let b = BaseState::new(nu0, e, theta0, set).unwrap();
     (b, Coefficients::new(&b, Variant::Derived))
 }
 
@@ -53,9 +63,15 @@ impl Field {
         let t = jr.at(v[0]);
         let sth = v[3].sqrt();
         let div = dx[1] + dy[2];
+        // The corrected set's stress takes the traceless strain rate (coeffs module doc).
+        let tr = if jr.traceless_strain() {
+            0.5 * div
+        } else {
+            0.0
+        };
         let d = [
-            [dx[1], 0.5 * (dy[1] + dx[2])],
-            [0.5 * (dy[1] + dx[2]), dy[2]],
+            [dx[1] - tr, 0.5 * (dy[1] + dx[2])],
+            [0.5 * (dy[1] + dx[2]), dy[2] - tr],
         ];
         let iso = t.p.v * v[3] - t.eta.v * sth * div;
         let mut p = [[0.0; 2]; 2];
@@ -111,7 +127,7 @@ impl Field {
 /// mode's phase is zero (so the two amplitudes X_hat and -i X_hat give Re and Im of L X_hat).
 fn numerical_l(b: BaseState<f64>, kx: f64, ky: f64, y: f64) -> Mat4<f64> {
     let x0 = if y == 0.0 { 0.0 } else { -ky * y / kx };
-    let jr = Jr::new(b.e).unwrap();
+    let jr = *b.jenkins_richman();
     let kmax = kx.abs().max(ky.abs()).max(1e-3);
     let h = 1e-2 / kmax;
     let eps = 1e-5;
@@ -139,8 +155,10 @@ fn numerical_l(b: BaseState<f64>, kx: f64, ky: f64, y: f64) -> Mat4<f64> {
 
 #[test]
 fn operator_matches_numerical_linearisation_of_the_full_equations() {
-    for &(nu0, e, th) in &[(0.12, 0.798, 1.0), (0.3, 0.6, 2.5), (0.05, 0.95, 0.3)] {
-        let (b, c) = coeffs(nu0, e, th);
+    let sets = [CoefficientSet::Printed, CoefficientSet::Corrected];
+    let cases = [(0.12, 0.798, 1.0), (0.3, 0.6, 2.5), (0.05, 0.95, 0.3)];
+    for (set, &(nu0, e, th)) in sets.iter().flat_map(|s| cases.iter().map(move |c| (s, c))) {
+        let (b, c) = coeffs_of(nu0, e, th, *set);
         for &(kx, ky) in &[(0.0, 0.3), (0.2, -0.7), (1.1, 0.4), (0.0, 2.0)] {
             let num = numerical_l(b, kx, ky, 0.0);
             let ana = c.matrix(kx, ky);
@@ -154,7 +172,7 @@ fn operator_matches_numerical_linearisation_of_the_full_equations() {
                     // All well below 1e-7 of the largest entry.
                     assert!(
                         err <= 1e-7 * scale,
-                        "nu0={nu0} e={e} k=({kx},{ky}) L[{r}][{col}]: {:?} vs {:?}",
+                        "{set} nu0={nu0} e={e} k=({kx},{ky}) L[{r}][{col}]: {:?} vs {:?}",
                         num[r][col],
                         ana[r][col]
                     );
@@ -292,7 +310,7 @@ fn characteristic_polynomial_closed_form_and_residuals() {
 fn printed_variant_differs_only_where_docs_stability_md_says() {
     // Rows 1-3 agree up to the printed advection -i a k_x on the diagonal; row 4 differs
     // (alpha1, alpha2, w; +i a k_x on its diagonal).
-    let b = BaseState::new(NU0, E, 1.3).unwrap();
+    let b = BaseState::new(NU0, E, 1.3, CoefficientSet::Printed).unwrap();
     let d = Coefficients::new(&b, Variant::Derived);
     let p = Coefficients::new(&b, Variant::Printed);
     for &(kx, ky) in &[(0.0, 0.4), (0.3, -0.2)] {
@@ -320,7 +338,7 @@ fn printed_variant_differs_only_where_docs_stability_md_says() {
 fn the_operator_is_generic_over_f32() {
     // f32 through the same code: eigenvalues agree with f64 to single precision relative to
     // |L| (~4 here), i.e. ~1e-6 absolute after the rounding of the inputs.
-    let b32 = BaseState::<f32>::new(0.4, 0.798, 1.0).unwrap();
+    let b32 = BaseState::<f32>::new(0.4, 0.798, 1.0, CoefficientSet::Printed).unwrap();
     let c32 = Coefficients::new(&b32, Variant::Derived);
     let (_, c64) = coeffs(0.4, 0.798, 1.0);
     let s32 = spectrum(&c32, 0.0, 0.5).unwrap();

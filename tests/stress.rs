@@ -10,6 +10,7 @@
 use granshear_kernel::dem::contacts::contact_stats;
 use granshear_kernel::dem::{Sim, Smooth};
 use granshear_kernel::rng::Rng;
+use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::coeffs::Coefficients;
 use granshear_tests::{periodic_box, slot, storage_for, ProfileStorage, StressStorage};
 
@@ -88,7 +89,12 @@ fn eos(theta0: f64) -> f64 {
     let t = s.slab(0, l, l, 1.0);
     let pressure = 0.5 * (t.xx + t.yy);
     let kinetic = 0.5 * (t.kinetic[0] + t.kinetic[2]);
-    let theory = 4.0 / std::f64::consts::PI * Coefficients::new(1.0).unwrap().p(nu_exact).v * theta;
+    let theory = 4.0 / std::f64::consts::PI
+        * Coefficients::new(1.0, CoefficientSet::Printed)
+            .unwrap()
+            .p(nu_exact)
+            .v
+        * theta;
     let ideal = 4.0 / std::f64::consts::PI * nu_exact * theta / 2.0;
     // The kinetic part is the ideal gas (same pooled theta) to rounding.
     assert!(

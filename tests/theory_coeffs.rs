@@ -1,6 +1,7 @@
 //! Verification of the Jenkins-Richman transport functions (SPEC 4, thesis table 5.1).
 
 use granshear_kernel::solve::jet::Jet;
+use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::coeffs::{e_eff, radial, Coefficients};
 
 const PI: f64 = core::f64::consts::PI;
@@ -43,7 +44,7 @@ fn g_matches_its_closed_form_and_derivatives() {
 fn dilute_limits_are_the_2d_chapman_enskog_values() {
     let nu = 1e-9;
     for &e in &[0.0, 0.5, 0.798, 0.85, 1.0] {
-        let c = Coefficients::new(e).unwrap();
+        let c = Coefficients::new(e, CoefficientSet::Printed).unwrap();
         let t = c.at(nu);
         // Relative corrections are O(nu) = 1e-9: tolerance 1e-8.
         assert!(close(t.p.v / nu, 0.5, 1e-8), "ideal gas p = nu theta / 2");
@@ -63,7 +64,7 @@ fn dilute_limits_are_the_2d_chapman_enskog_values() {
     }
     // Elastic discs: mu = 2 eta_CE and kappa = lambda_CE in the thesis units
     // (eta_CE = (1/2) sqrt(T/pi), lambda_CE = 2 sqrt(T/pi), T = theta/2, stress unit 4/pi).
-    let c = Coefficients::new(1.0).unwrap();
+    let c = Coefficients::new(1.0, CoefficientSet::Printed).unwrap();
     let t = c.at(1e-12);
     let stress_unit = 4.0 / PI; // rho_p (U/2)^2 with rho_p = m / (pi sigma^2 / 4)
     let eta_ce = 0.5 / (2.0 * PI).sqrt(); // (1/2) sqrt(T/pi) per theta^(1/2)
@@ -85,7 +86,7 @@ fn analytic_derivatives_match_high_order_finite_differences() {
         ("lambda", |c, x| c.lambda(x)),
     ];
     for &e in &[0.6, 0.798, 0.85, 0.95] {
-        let c = Coefficients::new(e).unwrap();
+        let c = Coefficients::new(e, CoefficientSet::Printed).unwrap();
         for &nu in &[0.05, 0.12, 0.24, 0.4, 0.5] {
             for (name, fun) in funs.iter() {
                 let j = fun(&c, nu);
@@ -113,7 +114,7 @@ fn analytic_derivatives_match_high_order_finite_differences() {
 #[test]
 fn e_eff_and_chi_identities() {
     assert!(close(e_eff(0.85, 0.2), 0.798, 1e-14));
-    let c = Coefficients::new(0.798).unwrap();
+    let c = Coefficients::new(0.798, CoefficientSet::Printed).unwrap();
     for &(nu, th) in &[(0.1, 0.3), (0.3, 0.01)] {
         // (6.12): chi = (1 - e) eta theta^(3/2) when div u = 0; rounding only (1e-14).
         let chi = c.chi(nu, th, 0.0);

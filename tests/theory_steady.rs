@@ -1,7 +1,7 @@
 //! Verification of the steady Couette solution (SPEC 5, thesis ch. 6), uniform shear and
 //! Bagnold (SPEC 8), existence (thesis sec. 6.4) and the fit of (p, tau) (sec. 6.2).
 
-use granshear_kernel::theory::coeffs::Coefficients;
+use granshear_kernel::theory::coeffs::{CoefficientSet, Coefficients};
 use granshear_kernel::theory::fit::{fit, FitOptions, FitScratch, Measured};
 use granshear_kernel::theory::steady::{existence_band, Couette, Method, SteadyError};
 use granshear_kernel::theory::uniform::{
@@ -27,7 +27,13 @@ fn grid(n: usize) -> Vec<f64> {
 fn quadrature_and_shooting_agree_and_meet_the_mean() {
     let y = grid(181);
     for (e, p, tau, nu_bar) in thesis_cases() {
-        let prob = Couette::new(Coefficients::new(e).unwrap(), p, tau, H).unwrap();
+        let prob = Couette::new(
+            Coefficients::new(e, CoefficientSet::Printed).unwrap(),
+            p,
+            tau,
+            H,
+        )
+        .unwrap();
         let q = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
         let s = prob.solve(nu_bar, Method::Shooting, 1e-12).unwrap();
         let (mut nq, mut tq, mut uq) = (vec![0.0; 181], vec![0.0; 181], vec![0.0; 181]);
@@ -90,7 +96,7 @@ fn d1(f: &[f64], c: usize, h: f64) -> f64 {
 #[test]
 fn stresses_are_constant_and_the_energy_equation_holds() {
     let (e, p, tau, nu_bar) = thesis_cases()[0];
-    let c = Coefficients::new(e).unwrap();
+    let c = Coefficients::new(e, CoefficientSet::Printed).unwrap();
     let prob = Couette::new(c, p, tau, H).unwrap();
     let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
     // Interior points of the 181-point grid (the stencil needs 4 h of room inside the walls).
@@ -141,7 +147,7 @@ fn stresses_are_constant_and_the_energy_equation_holds() {
 #[test]
 fn uniform_shear_balances_energy_and_bagnold_scales_as_rate_squared() {
     for &e in &[0.5f64, 0.798, 0.95] {
-        let c = Coefficients::<f64>::new(e).unwrap();
+        let c = Coefficients::<f64>::new(e, CoefficientSet::Printed).unwrap();
         for &nu in &[0.05f64, 0.12, 0.24, 0.5] {
             let u = UniformShear::from_shear_rate(&c, nu, 0.01);
             // Exact balance up to rounding of a few operations (1e-14 relative).
@@ -171,14 +177,14 @@ fn uniform_shear_balances_energy_and_bagnold_scales_as_rate_squared() {
 #[test]
 fn existence_errors_fire_on_both_sides_of_the_boundary() {
     // Elastic limit: no dissipation.
-    let c1 = Coefficients::new(1.0).unwrap();
+    let c1 = Coefficients::new(1.0, CoefficientSet::Printed).unwrap();
     let prob = Couette::new(c1, 0.1, -0.0017, H).unwrap();
     assert_eq!(
         prob.solve(0.12, Method::Quadrature, 1e-12),
         Err(SteadyError::ElasticLimit)
     );
     // The band in eps for e = 0.798, nu_bar = 0.12: edges found to 1e-6 relative by bisection.
-    let c = Coefficients::new(0.798).unwrap();
+    let c = Coefficients::new(0.798, CoefficientSet::Printed).unwrap();
     let scan: Vec<f64> = (0..12)
         .map(|k| 1e-6 * 10f64.powf(k as f64 * 5.3 / 11.0))
         .collect();
@@ -221,42 +227,13 @@ fn existence_errors_fire_on_both_sides_of_the_boundary() {
 fn fit_recovers_the_stresses_of_a_synthetic_profile() {
     // A 180-slab profile made by the model itself at the thesis values: the fit must return them.
     let (e, p, tau, nu_bar) = thesis_cases()[0];
-    let prob = Couette::new(Coefficients::new(e).unwrap(), p, tau, H).unwrap();
-    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
-    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
-    let n = y.len();
-    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
-    let m = Measured {
-        y: &y,
-        nu: &nu,
-        theta: &th,
-        ux: &ux,
-    };
-    let (mut a, mut b, mut cc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut scratch = FitScratch {
-        nu: &mut a,
-        theta: &mut b,
-        ux: &mut cc,
-    };
-    let opts = FitOptions::new(nu_bar, H);
-    let f = fit(e, &m, &opts, &mut scratch).unwrap();
-    // The misfit is flat in eps near the optimum (the profile depends weakly on eps << eps_c),
-    // so tau is recovered less tightly than p: 1e-3 relative for both is what a 1e-6 golden
-    // tolerance on log eps gives with margin.
-    assert!(((f.p - p) / p).abs() < 1e-3, "p = {}", f.p);
-    assert!(((f.tau - tau) / tau).abs() < 1e-3, "tau = {}", f.tau);
-    assert!(f.residual < 1e-4);
-    // The returned solution is at the fitted stresses (u_x at the wall ~ tau / sqrt(p)).
-    assert!((f.solution.profile.u_wall / sol.profile.u_wall - 1.0).abs() < 1e-3);
-}
-
-#[test]
-fn fit_can_also_recover_e() {
-    // Synthetic profile at e = 0.798; the fit starts from e = 0.85 and searches e in [0.7, 0.9]
-    // with a coarse tolerance (1e-3 on e and log eps) and a coarse eps scan to keep it fast.
-    let (e, p, tau, nu_bar) = thesis_cases()[0];
-    let prob = Couette::new(Coefficients::new(e).unwrap(), p, tau, H).unwrap();
+    let prob = Couette::new(
+        Coefficients::new(e, CoefficientSet::Printed).unwrap(),
+        p,
+        tau,
+        H,
+    )
+    .unwrap();
     let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
     let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
     let n = y.len();
@@ -275,6 +252,49 @@ fn fit_can_also_recover_e() {
         ux: &mut cc,
     };
     let mut opts = FitOptions::new(nu_bar, H);
+    opts.set = CoefficientSet::Printed;
+    let f = fit(e, &m, &opts, &mut scratch).unwrap();
+    // The misfit is flat in eps near the optimum (the profile depends weakly on eps << eps_c),
+    // so tau is recovered less tightly than p: 1e-3 relative for both is what a 1e-6 golden
+    // tolerance on log eps gives with margin.
+    assert!(((f.p - p) / p).abs() < 1e-3, "p = {}", f.p);
+    assert!(((f.tau - tau) / tau).abs() < 1e-3, "tau = {}", f.tau);
+    assert!(f.residual < 1e-4);
+    // The returned solution is at the fitted stresses (u_x at the wall ~ tau / sqrt(p)).
+    assert!((f.solution.profile.u_wall / sol.profile.u_wall - 1.0).abs() < 1e-3);
+}
+
+#[test]
+fn fit_can_also_recover_e() {
+    // Synthetic profile at e = 0.798; the fit starts from e = 0.85 and searches e in [0.7, 0.9]
+    // with a coarse tolerance (1e-3 on e and log eps) and a coarse eps scan to keep it fast.
+    let (e, p, tau, nu_bar) = thesis_cases()[0];
+    let prob = Couette::new(
+        Coefficients::new(e, CoefficientSet::Printed).unwrap(),
+        p,
+        tau,
+        H,
+    )
+    .unwrap();
+    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
+    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
+    let n = y.len();
+    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
+    let m = Measured {
+        y: &y,
+        nu: &nu,
+        theta: &th,
+        ux: &ux,
+    };
+    let (mut a, mut b, mut cc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut scratch = FitScratch {
+        nu: &mut a,
+        theta: &mut b,
+        ux: &mut cc,
+    };
+    let mut opts = FitOptions::new(nu_bar, H);
+    opts.set = CoefficientSet::Printed;
     opts.e_range = Some((0.7, 0.9));
     opts.tol = 1e-3;
     // A narrower, coarser eps scan: the synthetic optimum (2.9e-4) is well inside.

@@ -14,6 +14,7 @@ use granshear_kernel::collision::normal::NormalContact;
 use granshear_kernel::dem::stress::StressSums;
 use granshear_kernel::dem::{Boundary, Scene, Sim, Smooth};
 use granshear_kernel::rng::Rng;
+use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::coeffs::Coefficients;
 use granshear_kernel::theory::uniform::UniformShear;
 use granshear_tests::{storage_for, ProfileStorage, StressStorage};
@@ -74,7 +75,7 @@ fn shear(l: f64, n: usize, warm: u64, samples: u32, every: u64) -> Measured {
 fn homogeneous_shear_against_the_uniform_shear_theory() {
     let p = Scene::<f64>::thesis().contact;
     let e = NormalContact::new(p.k_n, p.eta_n, 0.5).unwrap().e;
-    let c = Coefficients::new(e).unwrap();
+    let c = Coefficients::new(e, CoefficientSet::Printed).unwrap();
     println!("bare e = {e:.6}; theory units (stress / rho_p)");
     println!("| nu | a (DEM) | theta DEM | theta theory | P_yy DEM | P_yy theory | P_xy DEM | P_xy theory (at theta DEM) | heating / chi(theta DEM) | P_xx / P_yy DEM |");
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");

@@ -3,6 +3,7 @@
 mod analyse;
 mod bench;
 mod cli;
+mod coefficients;
 mod collide;
 mod output;
 mod plot;

@@ -8,11 +8,13 @@
 //! Growth rates are reported raw (at the given theta0) and divided by the shear rate a: since
 //! every rate scales as theta0^(1/2) (as does a), sigma / a depends on (k, nu0, e) only.
 
+use crate::coefficients::CoefficientsArg;
 use crate::output::dir::OutputDir;
 use crate::output::heatmap::{self, ColourMap, Heatmap};
 use crate::output::lines;
 use clap::{Args, Subcommand, ValueEnum};
 use granshear_kernel::solve::ode::OdeOptions;
+use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::stability::channel::{channel_modes, critical_height};
 use granshear_kernel::theory::stability::complex::{rmat_mul, RMat4};
 use granshear_kernel::theory::stability::dispersion::{
@@ -84,6 +86,9 @@ pub struct Common {
     /// Which operator: the derived one or the thesis's printed one.
     #[arg(long, value_enum, default_value_t = VariantArg::Derived)]
     pub variant: VariantArg,
+    /// Transport coefficients: the thesis as printed, or derived from the collision integrals.
+    #[arg(long, value_enum, default_value_t = CoefficientsArg::Corrected)]
+    pub coefficients: CoefficientsArg,
     /// Output directory (created if missing).
     #[arg(long, default_value = "out/stability")]
     pub out: PathBuf,
@@ -93,6 +98,17 @@ pub struct Common {
     /// Overwrite existing result files in --out.
     #[arg(long)]
     pub force: bool,
+}
+
+impl Common {
+    /// "derived L, corrected coefficients": what every title, summary and CSV header names.
+    fn label(&self) -> String {
+        format!(
+            "{} L, {} coefficients",
+            self.variant.name(),
+            CoefficientSet::from(self.coefficients)
+        )
+    }
 }
 
 /// `stability dispersion`.
@@ -296,7 +312,7 @@ pub fn run(args: StabilityArgs) -> Result<(), String> {
 }
 
 fn base(nu0: f64, e: f64, c: &Common) -> Result<(BaseState<f64>, Coefficients<f64>), String> {
-    let b = BaseState::new(nu0, e, c.theta0).map_err(|err| {
+    let b = BaseState::new(nu0, e, c.theta0, c.coefficients.into()).map_err(|err| {
         format!(
             "uniform state nu0 = {nu0}, e = {e}, theta0 = {}: {err}",
             c.theta0
@@ -319,8 +335,14 @@ fn file(dir: &OutputDir, name: impl AsRef<str>) -> Result<PathBuf, String> {
     dir.file(name.as_ref()).map_err(|e| format!("{e:#}"))
 }
 
-fn csv_writer(path: &Path) -> Result<csv::Writer<std::fs::File>, String> {
-    csv::Writer::from_path(path).map_err(|e| format!("creating {}: {e}", path.display()))
+/// A CSV writer whose first line is `# granshear stability: <label>` (read_columns skips it).
+fn csv_writer(path: &Path, label: &str) -> Result<csv::Writer<std::fs::File>, String> {
+    use std::io::Write;
+    let mut f =
+        std::fs::File::create(path).map_err(|e| format!("creating {}: {e}", path.display()))?;
+    writeln!(f, "# granshear stability: {label}")
+        .map_err(|e| format!("writing {}: {e}", path.display()))?;
+    Ok(csv::Writer::from_writer(f))
 }
 
 fn csv_row<I, T>(w: &mut csv::Writer<std::fs::File>, path: &Path, row: I) -> Result<(), String>
@@ -481,16 +503,16 @@ fn line_plot(
     Ok(())
 }
 
-fn print_base(b: &BaseState<f64>, c: &Coefficients<f64>, variant: VariantArg) {
+fn print_base(b: &BaseState<f64>, c: &Coefficients<f64>, common: &Common) {
     println!(
-        "uniform state: nu0 = {}, e = {}, theta0 = {}, a = {:.10e}, tau0 = {:.6e}, P_yy = {:.6e} ({} L)",
+        "uniform state: nu0 = {}, e = {}, theta0 = {}, a = {:.10e}, tau0 = {:.6e}, P_yy = {:.6e} ({})",
         b.nu0,
         b.e,
         b.theta0,
         b.a,
         b.tau0,
         b.uniform.p_yy,
-        variant.name()
+        common.label()
     );
     let (sound2, diff) = c.small_k();
     println!(
@@ -508,9 +530,9 @@ fn dispersion(a: &DispersionArgs) -> Result<(), String> {
     )?;
     let scan = Scan::new(a.ky_min, a.ky_max, a.points)
         .map_err(|e| format!("--ky-min/--ky-max/--points: {e}"))?;
-    print_base(&b, &c, a.common.variant);
+    print_base(&b, &c, &a.common);
     let path = file(&dir, "dispersion.csv")?;
-    let mut w = csv_writer(&path)?;
+    let mut w = csv_writer(&path, &a.common.label())?;
     csv_row(
         &mut w,
         &path,
@@ -548,11 +570,11 @@ fn dispersion(a: &DispersionArgs) -> Result<(), String> {
     );
     let title = |what: &str| {
         format!(
-            "{what} of the four modes, nu0 = {}, e = {}, kx = {} ({} L)",
+            "{what} of the four modes, nu0 = {}, e = {}, kx = {} ({})",
             a.nu0,
             a.e,
             a.kx,
-            a.common.variant.name()
+            a.common.label()
         )
     };
     let mk = |v: &[Vec<(f64, f64)>; 4]| -> Vec<Series> {
@@ -632,7 +654,7 @@ where
         eprintln!("warning: {failed} cells failed (eigenvalue error), drawn grey");
     }
     let path = file(&dir, format!("{name}.csv"))?;
-    let mut w = csv_writer(&path)?;
+    let mut w = csv_writer(&path, &common.label())?;
     csv_row(&mut w, &path, [par_name, "ky", "growth_over_a"])?;
     for (idx, v) in vals.iter().enumerate() {
         let (i, j) = (idx % nx, idx / nx);
@@ -657,7 +679,7 @@ where
         (bands, peak, b.a)
     });
     let path = file(&dir, format!("{name}_edges.csv"))?;
-    let mut w = csv_writer(&path)?;
+    let mut w = csv_writer(&path, &common.label())?;
     csv_row(
         &mut w,
         &path,
@@ -727,9 +749,9 @@ where
 
 fn band_e(a: &BandEArgs) -> Result<(), String> {
     let title = format!(
-        "largest growth rate / a over (e, k_y), nu0 = {} ({} L)",
+        "largest growth rate / a over (e, k_y), nu0 = {} ({})",
         a.nu0,
-        a.common.variant.name()
+        a.common.label()
     );
     band_map(
         "band_e",
@@ -744,9 +766,9 @@ fn band_e(a: &BandEArgs) -> Result<(), String> {
 
 fn band_nu(a: &BandNuArgs) -> Result<(), String> {
     let title = format!(
-        "largest growth rate / a over (nu0, k_y), e = {} ({} L)",
+        "largest growth rate / a over (nu0, k_y), e = {} ({})",
         a.e,
-        a.common.variant.name()
+        a.common.label()
     );
     band_map(
         "band_nu",
@@ -793,7 +815,7 @@ fn map(a: &MapArgs) -> Result<(), String> {
         vals.len()
     );
     let path = file(&dir, "map_e_nu.csv")?;
-    let mut w = csv_writer(&path)?;
+    let mut w = csv_writer(&path, &a.common.label())?;
     csv_row(&mut w, &path, ["e", "nu0", "ky", "growth_over_a"])?;
     for (idx, v) in vals.iter().enumerate() {
         let (i, j) = (idx % a.nx, idx / a.nx);
@@ -810,9 +832,9 @@ fn map(a: &MapArgs) -> Result<(), String> {
     }
     csv_done(w, &path)?;
     let title = format!(
-        "largest growth rate / a over (e, nu0), k_y = {} ({} L)",
+        "largest growth rate / a over (e, nu0), k_y = {} ({})",
         a.ky,
-        a.common.variant.name()
+        a.common.label()
     );
     let svg = file(&dir, "map_e_nu.svg")?;
     heatmap::write_svg(
@@ -852,7 +874,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
     }
     let dir = out_dir(&a.common)?;
     claim(&dir, &["kelvin.csv"])?;
-    print_base(&b, &c, a.common.variant);
+    print_base(&b, &c, &a.common);
     let times: Vec<f64> = strains.iter().map(|s| s / b.a).collect();
     let opts = OdeOptions::new(a.rtol, a.rtol * 1e-2);
     let n_thr = threads(&a.common);
@@ -907,7 +929,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
         eprintln!("warning: {failed} modes failed to integrate, drawn grey");
     }
     let path = file(&dir, "kelvin.csv")?;
-    let mut w = csv_writer(&path)?;
+    let mut w = csv_writer(&path, &a.common.label())?;
     csv_row(
         &mut w,
         &path,
@@ -986,10 +1008,10 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
             ("frozen", &frozen, "sigma_frozen / a"),
         ] {
             let title = format!(
-                "{what}, strain a t = {s}, nu0 = {}, e = {} ({} L)",
+                "{what}, strain a t = {s}, nu0 = {}, e = {} ({})",
                 a.nu0,
                 a.e,
-                a.common.variant.name()
+                a.common.label()
             );
             let svg = file(&dir, format!("kelvin_{what}_strain{s}.svg"))?;
             heatmap::write_svg(
@@ -1115,7 +1137,7 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
     let scan =
         Scan::new(1e-3, a.ky_max, a.ky_points).map_err(|e| format!("--ky-max/--ky-points: {e}"))?;
     let path = file(&dir, "channel.csv")?;
-    let mut w = csv_writer(&path)?;
+    let mut w = csv_writer(&path, &a.common.label())?;
     csv_row(
         &mut w,
         &path,
@@ -1190,7 +1212,7 @@ fn channel(a: &ChannelArgs) -> Result<(), String> {
     csv_done(w, &path)?;
     let title = format!(
         "critical channel height (k_x = 0 modes, {} L)",
-        a.common.variant.name()
+        a.common.label()
     );
     let hl = format!("Delta = {}", a.delta);
     line_plot(
@@ -1213,7 +1235,7 @@ mod tests {
 
     #[test]
     fn kelvin_columns_match_cell_by_cell_integration() {
-        let b = BaseState::new(0.12, 0.798, 1.0).unwrap();
+        let b = BaseState::new(0.12, 0.798, 1.0, CoefficientSet::Printed).unwrap();
         let c = Coefficients::new(&b, Variant::Derived);
         let times: Vec<f64> = [0.0, 1.0, 2.0, 4.0, 8.0].iter().map(|s| s / b.a).collect();
         // atol far below every G (>= 1e-9 here): relative comparison throughout.
@@ -1250,6 +1272,7 @@ mod tests {
         let common = Common {
             theta0: 1.0,
             variant: VariantArg::Derived,
+            coefficients: CoefficientsArg::Printed,
             out: PathBuf::from("unused"),
             threads: 1,
             force: true,
@@ -1270,6 +1293,7 @@ mod tests {
         Common {
             theta0: 1.0,
             variant: VariantArg::Derived,
+            coefficients: CoefficientsArg::Printed,
             out: std::env::temp_dir().join(format!("granshear-stab-{tag}-{}", std::process::id())),
             threads: 2,
             force: true,
@@ -1278,7 +1302,10 @@ mod tests {
 
     /// Every row of a CSV has as many fields as its header.
     fn check_csv(path: &Path, columns: usize) -> usize {
-        let mut r = csv::Reader::from_path(path).unwrap();
+        let mut r = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .from_path(path)
+            .unwrap();
         assert_eq!(r.headers().unwrap().len(), columns, "{}", path.display());
         r.records()
             .map(|rec| assert_eq!(rec.unwrap().len(), columns))
@@ -1372,6 +1399,7 @@ mod tests {
         let common = Common {
             theta0: -1.0,
             variant: VariantArg::Derived,
+            coefficients: CoefficientsArg::Printed,
             out: PathBuf::from("unused"),
             threads: 1,
             force: true,

@@ -6,13 +6,14 @@
 //! `--existence-map` tabulates the largest eps = (tau/p)^2 with a solution against e for
 //! nu_bar = 0.12 and 0.24; `--bench` times the solver.
 
+use crate::coefficients::CoefficientsArg;
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
-use crate::output::table::{read_columns, write_columns};
+use crate::output::table::{read_columns, write_columns, write_commented};
 use crate::plot_stress::RHO_P;
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use granshear_kernel::theory::coeffs::{e_eff, Coefficients};
+use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients};
 use granshear_kernel::theory::fit::{fit, FitOptions, FitScratch, Measured};
 use granshear_kernel::theory::steady::{existence_band, Couette, Method, SteadySolution};
 use granshear_kernel::theory::uniform::critical_eps;
@@ -23,6 +24,9 @@ use std::time::Instant;
 /// Options of `granshear steady`.
 #[derive(Debug, Args)]
 pub struct SteadyArgs {
+    /// Transport coefficients: the thesis as printed, or derived from the collision integrals.
+    #[arg(long, value_enum, default_value_t = CoefficientsArg::Corrected)]
+    pub coefficients: CoefficientsArg,
     /// Mean area fraction nu_bar of the channel (6.21) [default: 0.12; with --fit: the DEM mean].
     #[arg(long)]
     pub nu_bar: Option<f64>,
@@ -219,7 +223,8 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
         bail!("--points must be at least 3 (got {})", a.points);
     }
     let (e, e_text) = restitution(a)?;
-    let coeffs = Coefficients::new(e).map_err(|err| anyhow::anyhow!("{e_text}: {err}"))?;
+    let set = CoefficientSet::from(a.coefficients);
+    let coeffs = Coefficients::new(e, set).map_err(|err| anyhow::anyhow!("{e_text}: {err}"))?;
     if a.bench {
         return bench(coeffs, a);
     }
@@ -243,7 +248,10 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
         (Some(d), None) => d.nu.iter().sum::<f64>() / d.nu.len() as f64,
         (None, None) => 0.12,
     };
-    println!("theory: {e_text}; nu_bar = {nu_bar}; height = {}", a.height);
+    println!(
+        "theory: {e_text}, {set} coefficients; nu_bar = {nu_bar}; height = {}",
+        a.height
+    );
 
     let (p, tau, e_used, fit_note) = match &dem {
         None => (a.p.unwrap_or(0.10), a.tau.unwrap_or(-0.0017), e, None),
@@ -275,6 +283,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
                 ux: &mut s3,
             };
             let mut opts = FitOptions::new(nu_bar, a.height);
+            opts.set = set;
             if a.fit_e {
                 opts.e_range = Some((0.3, 0.99));
             }
@@ -288,7 +297,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
                     )
                 })?;
             let note = format!(
-                "fit to {} slabs averaged over {} output times t in [{}, {}]\n\
+                "fit ({set} coefficients) to {} slabs averaged over {} output times t in [{}, {}]\n\
                  p = {:.6e}\ntau = {:.6e}\ne = {:.6}\neps = (tau/p)^2 = {:.6e}\n\
                  residual (RMS relative misfit per field) = {:.4e}\n\
                  RMS misfit: nu {:.4e}, theta {:.4e}, ux {:.4e}\nsteady solves: {} ({:.2?})\n",
@@ -325,7 +334,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
             (f.p, f.tau, f.e, Some(note))
         }
     };
-    let coeffs = Coefficients::new(e_used).map_err(|err| anyhow::anyhow!("{err}"))?;
+    let coeffs = Coefficients::new(e_used, set).map_err(|err| anyhow::anyhow!("{err}"))?;
     let prob = Couette::new(coeffs, p, tau, a.height).map_err(|err| anyhow::anyhow!("{err}"))?;
     let y = grid(a.height, a.points);
     let t0 = Instant::now();
@@ -351,7 +360,19 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
     );
 
     let path = out.file("steady.csv")?;
-    write_columns(&path, &["y", "nu", "theta", "ux"], &[&y, &nu, &th, &ux])?;
+    let comments = [
+        format!("granshear steady: {set} coefficients, e = {e_used}, p = {p:e}, tau = {tau:e}"),
+        format!(
+            "nu_bar = {nu_bar}, height = {}, method {:?}",
+            a.height, sol.method
+        ),
+    ];
+    write_commented(
+        &path,
+        &comments,
+        &["y", "nu", "theta", "ux"],
+        &[&y, &nu, &th, &ux],
+    )?;
     if let (Some(d), Some(note)) = (&dem, &fit_note) {
         write_columns(
             &out.file("dem_window.csv")?,
@@ -362,7 +383,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
             .with_context(|| format!("cannot write fit.txt in {}", out.path().display()))?;
     }
     let label = format!(
-        "theory ({e_text_short}, p = {p:.3e}, tau = {tau:.3e})",
+        "theory ({set}, {e_text_short}, p = {p:.3e}, tau = {tau:.3e})",
         e_text_short = format_args!("e = {e_used:.3}")
     );
     for (name, ylab, model, data, log) in [
@@ -405,7 +426,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
         plot_svg(
             &out.file(name)?,
             &Plot {
-                title: &format!("steady Couette flow, nu_bar = {nu_bar:.4}"),
+                title: &format!("steady Couette flow, nu_bar = {nu_bar:.4} ({set} coefficients)"),
                 x_label: "y",
                 y_label: ylab,
                 log_y: log,
@@ -414,7 +435,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
         )?;
     }
     if a.existence_map {
-        existence_map(&out, a.height)?;
+        existence_map(&out, a.height, set)?;
     }
     println!("wrote {}", out.path().display());
     Ok(())
@@ -431,7 +452,7 @@ fn map_es() -> Vec<f64> {
 /// e values, the six columns, steady solves used, whether any band had a gap.
 type ExistenceTable = (Vec<f64>, [Vec<f64>; 6], u32, bool);
 
-fn existence_table(height: f64) -> Result<ExistenceTable> {
+fn existence_table(height: f64, set: CoefficientSet) -> Result<ExistenceTable> {
     let es = map_es();
     // Log-spaced below 0.01, then every 0.0025 up to 0.2 (the upper edge sits near min eps_c).
     let scan: Vec<f64> = (0..20)
@@ -442,7 +463,7 @@ fn existence_table(height: f64) -> Result<ExistenceTable> {
     let mut solves = 0;
     let mut gap = false;
     for &e in &es {
-        let c = Coefficients::new(e).map_err(|err| anyhow::anyhow!("{err}"))?;
+        let c = Coefficients::new(e, set).map_err(|err| anyhow::anyhow!("{err}"))?;
         for (j, nb) in [0.12, 0.24].into_iter().enumerate() {
             let band = existence_band(c, nb, height, &scan, 1e-4)
                 .map_err(|err| anyhow::anyhow!("existence map at e = {e}, nu_bar = {nb}: {err}"))?;
@@ -469,9 +490,9 @@ fn existence_table(height: f64) -> Result<ExistenceTable> {
     Ok((es, cols, solves, gap))
 }
 
-fn existence_map(out: &OutputDir, height: f64) -> Result<()> {
+fn existence_map(out: &OutputDir, height: f64, set: CoefficientSet) -> Result<()> {
     let t0 = Instant::now();
-    let (es, cols, solves, gap) = existence_table(height)?;
+    let (es, cols, solves, gap) = existence_table(height, set)?;
     println!(
         "existence map: {} e values x 2 nu_bar, {solves} steady solves, {:.2?}{}",
         es.len(),
@@ -489,8 +510,11 @@ fn existence_map(out: &OutputDir, height: f64) -> Result<()> {
             es[k], cols[0][k], cols[1][k], cols[2][k], cols[3][k], cols[4][k], cols[5][k]
         );
     }
-    write_columns(
+    write_commented(
         &out.file("existence.csv")?,
+        &[format!(
+            "granshear steady --existence-map: {set} coefficients, height {height}"
+        )],
         &[
             "e",
             "eps_min_nu0.12",
@@ -508,7 +532,9 @@ fn existence_map(out: &OutputDir, height: f64) -> Result<()> {
     plot_svg(
         &out.file("existence.svg")?,
         &Plot {
-            title: &format!("steady solutions exist for eps_min < eps < eps_max (height {height})"),
+            title: &format!(
+                "steady solutions exist for eps_min < eps < eps_max (height {height}, {set})"
+            ),
             x_label: "restitution e",
             y_label: "eps = (tau/p)^2",
             log_y: true,
@@ -591,7 +617,7 @@ fn bench(coeffs: Coefficients<f64>, a: &SteadyArgs) -> Result<()> {
         );
     }
     let t0 = Instant::now();
-    let (es, _, solves, _) = existence_table(a.height)?;
+    let (es, _, solves, _) = existence_table(a.height, coeffs.set())?;
     println!(
         "bench existence map: {} e x 2 nu_bar, {solves} steady solves, {:.2?}",
         es.len(),
@@ -619,7 +645,7 @@ mod tests {
             std::env::temp_dir().join(format!("granshear-steady-fit-{}", std::process::id()));
         let run = base.join("run");
         std::fs::create_dir_all(&run).unwrap();
-        let c = Coefficients::new(0.798).unwrap();
+        let c = Coefficients::new(0.798, CoefficientSet::Printed).unwrap();
         let prob = Couette::new(c, 0.1, -0.0017, 180.0).unwrap();
         let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
         let (_, nu, th, ux) = solve_on_grid(&prob, 0.12, Method::Quadrature, &y).unwrap();
@@ -660,6 +686,8 @@ mod tests {
             run.to_str().unwrap(),
             "--nu-bar",
             "0.12",
+            "--coefficients",
+            "printed",
             "--out",
             out.to_str().unwrap(),
         ]);

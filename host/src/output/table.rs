@@ -9,6 +9,17 @@ use std::path::Path;
 
 /// Writes `columns` (equal lengths) under `headers` to a CSV file at `path`.
 pub fn write_columns(path: &Path, headers: &[&str], columns: &[&[f64]]) -> Result<()> {
+    write_commented(path, &[], headers, columns)
+}
+
+/// As [`write_columns`], with `comments` first, one `# ` line each (what made the table:
+/// command, coefficient set, parameters). [`read_columns`] skips them.
+pub fn write_commented(
+    path: &Path,
+    comments: &[String],
+    headers: &[&str],
+    columns: &[&[f64]],
+) -> Result<()> {
     if headers.len() != columns.len() {
         bail!(
             "internal: {} headers for {} columns writing {}",
@@ -25,8 +36,13 @@ pub fn write_columns(path: &Path, headers: &[&str], columns: &[&[f64]]) -> Resul
             path.display()
         );
     }
-    let mut w = csv::Writer::from_path(path)
-        .with_context(|| format!("cannot create {}", path.display()))?;
+    let mut file =
+        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    for c in comments {
+        use std::io::Write;
+        writeln!(file, "# {c}").with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    let mut w = csv::Writer::from_writer(file);
     w.write_record(headers)
         .with_context(|| format!("cannot write {}", path.display()))?;
     let mut row = Vec::with_capacity(columns.len());
@@ -69,6 +85,7 @@ impl Columns {
 pub fn read_columns(path: &Path, wanted: &[&str]) -> Result<Columns> {
     let mut r = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
+        .comment(Some(b'#'))
         .from_path(path)
         .with_context(|| format!("cannot open {}", path.display()))?;
     let headers = r
@@ -89,8 +106,9 @@ pub fn read_columns(path: &Path, wanted: &[&str]) -> Result<Columns> {
     }
     let mut data = vec![Vec::new(); wanted.len()];
     for (rec_no, rec) in r.records().enumerate() {
-        let line = rec_no + 2;
-        let rec = rec.with_context(|| format!("{}: line {line}: malformed CSV", path.display()))?;
+        let rec = rec
+            .with_context(|| format!("{}: record {}: malformed CSV", path.display(), rec_no + 1))?;
+        let line = rec.position().map_or(rec_no + 2, |p| p.line() as usize);
         for (j, &i) in idx.iter().enumerate() {
             let field = rec.get(i).with_context(|| {
                 format!(

@@ -1,27 +1,46 @@
-//! Jenkins-Richman transport coefficients of a 2D gas of inelastic discs (thesis table 5.1).
+//! Jenkins-Richman transport coefficients of a 2D gas of inelastic discs (thesis table 5.1), as
+//! printed and as derived from the 2D Enskog collision integrals.
 //!
 //! All quantities are dimensionless (thesis sec. 5.4.2, SPEC "Units"): with the granular
-//! temperature theta = <|c - u|^2>, the stress and heat flux of (5.46), (5.48) are
+//! temperature theta = <|c - u|^2>, the stress, heat flux and dissipation of (5.46)-(5.50) are
 //!
 //! ```text
-//! P_ij = [p(nu) theta - eta(nu) theta^(1/2) div u] delta_ij - mu(nu) theta^(1/2) D_ij
+//! P_ij = [p(nu) theta - eta(nu) theta^(1/2) div u] delta_ij - mu(nu) theta^(1/2) S_ij
 //! q    = -kappa(nu) theta^(1/2) grad theta - lambda(nu) theta^(3/2) grad nu
+//! chi  = chi0(nu) theta^(3/2) - chi1(nu) theta div u
 //! ```
 //!
-//! with D_ij = (d_i u_j + d_j u_i)/2. Note that `mu` multiplies D (not 2D): it is twice the usual
-//! shear viscosity. In the dilute elastic limit it reduces to twice the 2D Chapman-Enskog value
-//! for hard discs, mu(0) = sqrt(pi/2)/4, and `kappa(0) = sqrt(2 pi)/8` is the 2D Chapman-Enskog
-//! conductivity in these units (both tested).
+//! per particle density rho_p = 4/pi. Note that `mu` multiplies the strain rate (not twice it): it
+//! is twice the usual shear viscosity. Two sets, [`CoefficientSet`]:
+//!
+//! - [`CoefficientSet::Printed`]: table 5.1 and (5.50) exactly as the thesis prints them, with
+//!   the full strain rate S_ij = D_ij = (d_i u_j + d_j u_i)/2 of (5.46);
+//!   chi0 = (1 - e) eta = (1 - e^2) nu^2 g / sqrt(2 pi), chi1 = (3/8)(1 - e^2) nu^2 g.
+//! - [`CoefficientSet::Corrected`] (the default), derived in docs/theory.md "The collision
+//!   integrals": the dissipation twice the printed one in both parts,
+//!   chi0 = (1 - e^2) sqrt(2/pi) nu^2 g = 2 (1 - e) eta, chi1 = (3/4)(1 - e^2) nu^2 g;
+//!   the strain rate in the stress traceless, S_ij = D_ij - (div u / 2) delta_ij (for which the
+//!   printed eta is the Enskog bulk viscosity and the printed 1/pi term of mu its collisional
+//!   shear viscosity); and the kinetic part of mu with the first-Sonine collision frequency
+//!   (1 + e)(7 - 3e)/8 instead of the printed (7 - 3e)/4, i.e. the printed 1/((7-3e) g) and its
+//!   two cross terms times 2/(1 + e). p, eta, kappa and lambda are the printed ones in both sets.
+//!
+//! Elastic dilute limits (both sets): mu(0) = sqrt(pi/2)/4, twice the 2D Chapman-Enskog shear
+//! viscosity of hard discs, and `kappa(0) = sqrt(2 pi)/8`, the 2D Chapman-Enskog conductivity
+//! in these units (tested).
 //!
 //! # API (stable; used by `theory::steady`, `theory::uniform` and the stability analysis)
 //!
-//! - [`Coefficients::new`]`(e)` validates the restitution `0 <= e <= 1` in use (the bare `e`, or
-//!   [`e_eff`] when rotation is folded in; [`Coefficients::with_rotation`] does that for you).
+//! - [`Coefficients::new`]`(e, set)` validates the restitution `0 <= e <= 1` in use (the bare
+//!   `e`, or [`e_eff`] when rotation is folded in; [`Coefficients::with_rotation`] does that for
+//!   you).
 //! - [`Coefficients::g`], [`p`](Coefficients::p), [`eta`](Coefficients::eta),
 //!   [`mu`](Coefficients::mu), [`kappa`](Coefficients::kappa), [`lambda`](Coefficients::lambda)
 //!   each return a [`Jet`]: the value at `nu` with its exact first and second `nu`-derivatives
 //!   (`.v`, `.d`, `.dd`). [`Coefficients::at`] evaluates all six at once, sharing `g`.
-//! - [`Coefficients::chi`] is the collisional dissipation (5.50).
+//! - [`Coefficients::chi0`], [`chi1`](Coefficients::chi1) are the two parts of the
+//!   dissipation, [`Coefficients::chi`] the dissipation itself (5.50);
+//!   [`Coefficients::traceless_strain`] says which strain rate the stress takes.
 //! - Domain: `0 <= nu < 1` (g has a pole at nu = 1); physically `nu <= `[`CLOSE_PACKING`]. The
 //!   functions are pure arithmetic and never panic; outside the domain they return non-finite or
 //!   meaningless numbers, so validate `nu` once with [`check_density`].
@@ -32,6 +51,34 @@ use core::fmt;
 
 /// Area fraction of the hexagonal close packing of equal discs, pi / (2 sqrt 3) = 0.9069.
 pub const CLOSE_PACKING: f64 = 0.906_899_682_117_108_9;
+
+/// Which transport coefficients: the thesis as printed, or derived from the collision
+/// integrals (module doc; docs/theory.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CoefficientSet {
+    /// Table 5.1 and (5.50) exactly as printed, with the full strain rate of (5.46).
+    Printed,
+    /// Derived for 2D inelastic hard discs: chi doubled, traceless strain rate, first-Sonine
+    /// kinetic viscosity.
+    #[default]
+    Corrected,
+}
+
+impl CoefficientSet {
+    /// `"printed"` or `"corrected"`, as the command line and output headers spell it.
+    pub fn name(self) -> &'static str {
+        match self {
+            CoefficientSet::Printed => "printed",
+            CoefficientSet::Corrected => "corrected",
+        }
+    }
+}
+
+impl fmt::Display for CoefficientSet {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// Why a set of kinetic-theory parameters was rejected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -121,6 +168,10 @@ pub struct Transport<R> {
     pub kappa: Jet<R>,
     /// Density-gradient heat flux function lambda(nu) (negative for e < 1).
     pub lambda: Jet<R>,
+    /// Dissipation at div u = 0 per theta^(3/2), chi0(nu).
+    pub chi0: Jet<R>,
+    /// Dissipation's div-u coefficient per theta, chi1(nu).
+    pub chi1: Jet<R>,
 }
 
 /// Values only (no jets) of the functions of table 5.1 at one `nu`, plus dp/dnu: the fast path
@@ -141,15 +192,23 @@ pub struct Values<R> {
     pub kappa: R,
     /// lambda(nu).
     pub lambda: R,
+    /// chi0(nu): the dissipation at div u = 0 per theta^(3/2).
+    pub chi0: R,
+    /// chi1(nu): the dissipation's div-u coefficient per theta.
+    pub chi1: R,
 }
 
-/// The transport functions of table 5.1 for one restitution coefficient `e`.
+/// The transport functions of table 5.1 for one restitution coefficient `e` and one
+/// [`CoefficientSet`].
 ///
 /// The `e`-dependent prefactors are computed once in [`Coefficients::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coefficients<R> {
     e: R,
+    set: CoefficientSet,
     one_e: R,
+    chi0_c: R,
+    chi1_c: R,
     eta_c: R,
     mu_c: [R; 3],
     kappa_c: [R; 3],
@@ -157,8 +216,9 @@ pub struct Coefficients<R> {
 }
 
 impl<R: Real> Coefficients<R> {
-    /// The coefficients for restitution `e` in [0, 1] (the bare e, or e_eff with rotation).
-    pub fn new(e: R) -> Result<Self, CoeffError> {
+    /// The coefficients of `set` for restitution `e` in [0, 1] (the bare e, or e_eff with
+    /// rotation).
+    pub fn new(e: R, set: CoefficientSet) -> Result<Self, CoeffError> {
         if !(e.is_finite() && e >= R::ZERO && e <= R::ONE) {
             return Err(CoeffError::RestitutionOutOfRange);
         }
@@ -169,14 +229,25 @@ impl<R: Real> Coefficients<R> {
         let s19 = f(19.0) - f(15.0) * e;
         let sqrt_pi_2 = (pi / R::TWO).sqrt();
         let sqrt_2pi = (R::TWO * pi).sqrt();
+        // Kinetic part of mu: sqrt(pi/2) / ((7 - 3e) g) as printed; with the first-Sonine
+        // collision frequency (1 + e)(7 - 3e)/8, 2 sqrt(pi/2) / ((1 + e)(7 - 3e) g).
+        // Its two cross terms carry the same prefactor (module doc).
+        let (mu_k, chi_factor) = match set {
+            CoefficientSet::Printed => (sqrt_pi_2 / s7, R::ONE),
+            CoefficientSet::Corrected => (R::TWO * sqrt_pi_2 / (one_e * s7), R::TWO),
+        };
+        let one_e2 = (R::ONE - e) * one_e;
         Ok(Coefficients {
             e,
+            set,
             one_e,
+            chi0_c: chi_factor * one_e2 / sqrt_2pi,
+            chi1_c: chi_factor * f(3.0) / f(8.0) * one_e2,
             eta_c: one_e / sqrt_2pi,
             mu_c: [
-                sqrt_pi_2 / s7,
-                sqrt_pi_2 * one_e * (f(3.0) * e + R::ONE) / (f(4.0) * s7),
-                sqrt_pi_2 * (one_e * (f(3.0) * e - R::ONE) / (f(8.0) * s7) + R::ONE / pi) * one_e,
+                mu_k,
+                mu_k * one_e * (f(3.0) * e + R::ONE) / f(4.0),
+                mu_k * one_e * one_e * (f(3.0) * e - R::ONE) / f(8.0) + one_e / sqrt_2pi,
             ],
             kappa_c: [
                 sqrt_2pi / (one_e * s19),
@@ -191,15 +262,32 @@ impl<R: Real> Coefficients<R> {
     }
 
     /// The coefficients with rotation folded into the normal restitution:
-    /// `Coefficients::new(e_eff(e_bare, mu_friction))` (5.35).
-    pub fn with_rotation(e_bare: R, mu_friction: R) -> Result<Self, CoeffError> {
+    /// `Coefficients::new(e_eff(e_bare, mu_friction), set)` (5.35).
+    pub fn with_rotation(
+        e_bare: R,
+        mu_friction: R,
+        set: CoefficientSet,
+    ) -> Result<Self, CoeffError> {
         if !(e_bare.is_finite() && e_bare >= R::ZERO && e_bare <= R::ONE) {
             return Err(CoeffError::RestitutionOutOfRange);
         }
         if !(mu_friction.is_finite() && mu_friction >= R::ZERO) {
             return Err(CoeffError::FrictionOutOfRange);
         }
-        Self::new(e_eff(e_bare, mu_friction))
+        Self::new(e_eff(e_bare, mu_friction), set)
+    }
+
+    /// The coefficient set in use.
+    #[inline]
+    pub fn set(&self) -> CoefficientSet {
+        self.set
+    }
+
+    /// Whether the stress takes the traceless strain rate D_ij - (div u / 2) delta_ij
+    /// (corrected set) or the full D_ij of (5.46) (printed set).
+    #[inline]
+    pub fn traceless_strain(&self) -> bool {
+        self.set == CoefficientSet::Corrected
     }
 
     /// The restitution coefficient in use.
@@ -228,8 +316,9 @@ impl<R: Real> Coefficients<R> {
         (x * x * radial(nu)).scale(self.eta_c)
     }
 
-    /// mu(nu) = sqrt(pi/2) [1/((7 - 3e) g) + (1+e)(3e+1) nu/(4(7 - 3e))
-    /// + ((1+e)(3e-1)/(8(7 - 3e)) + 1/pi)(1+e) nu^2 g] (table 5.1).
+    /// mu(nu) = M [1/g + (1+e)(3e+1) nu/4 + (1+e)^2 (3e-1) nu^2 g / 8] + (1+e) nu^2 g / sqrt(2 pi)
+    /// with M = sqrt(pi/2)/(7 - 3e) as printed (table 5.1) and 2 sqrt(pi/2)/((1+e)(7 - 3e))
+    /// corrected (module doc).
     #[inline]
     pub fn mu(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
@@ -267,6 +356,8 @@ impl<R: Real> Coefficients<R> {
             mu: self.poly3(&self.mu_c, x, g, nu2g),
             kappa: self.poly3(&self.kappa_c, x, g, nu2g),
             lambda: self.lambda_with(x, g),
+            chi0: nu2g.scale(self.chi0_c),
+            chi1: nu2g.scale(self.chi1_c),
         }
     }
 
@@ -291,27 +382,35 @@ impl<R: Real> Coefficients<R> {
             mu: self.mu_c[0] * gi + self.mu_c[1] * nu + self.mu_c[2] * nu2g,
             kappa: self.kappa_c[0] * gi + self.kappa_c[1] * nu + self.kappa_c[2] * nu2g,
             lambda: self.lambda_c * (f(4.0) * gi + f(3.0) * self.one_e * nu) * hq,
+            chi0: self.chi0_c * nu2g,
+            chi1: self.chi1_c * nu2g,
         }
     }
 
-    /// Collisional dissipation (5.50), as printed:
-    /// `chi = (1 - e^2)/(4 sqrt(2 pi)) nu^2 g theta^(1/2) [4 theta - 3 sqrt(pi/2) theta^(1/2) div u]`.
-    /// For div u = 0 this is `(1 - e) eta(nu) theta^(3/2)` (6.12).
-    ///
-    /// Warning: the DEM (tests/uniform_shear.rs) and the 2D hard-disc collision integral both
-    /// give twice this at div u = 0, `(1 - e^2) sqrt(2/pi) nu^2 g theta^(3/2)` (docs/RESULTS.md,
-    /// "Uniform shear"); the printed form is kept until the theory's results are redone with
-    /// the correction.
+    /// chi0(nu) = chi / theta^(3/2) at div u = 0: `(1 - e^2) nu^2 g / sqrt(2 pi)` as printed
+    /// ((5.50), = (1 - e) eta (6.12)); `(1 - e^2) sqrt(2/pi) nu^2 g` = 2 (1 - e) eta corrected
+    /// (docs/theory.md; the DEM's Haff cooling and homogeneous shear confirm it).
+    #[inline]
+    pub fn chi0(&self, nu: R) -> Jet<R> {
+        let x = Jet::var(nu);
+        (x * x * radial(nu)).scale(self.chi0_c)
+    }
+
+    /// chi1(nu), the coefficient of -theta div u in chi: `(3/8)(1 - e^2) nu^2 g` as printed
+    /// (5.50), `(3/4)(1 - e^2) nu^2 g` corrected.
+    #[inline]
+    pub fn chi1(&self, nu: R) -> Jet<R> {
+        let x = Jet::var(nu);
+        (x * x * radial(nu)).scale(self.chi1_c)
+    }
+
+    /// Collisional dissipation `chi = chi0(nu) theta^(3/2) - chi1(nu) theta div u` (5.50; printed:
+    /// `(1 - e^2)/(4 sqrt(2 pi)) nu^2 g theta^(1/2) [4 theta - 3 sqrt(pi/2) theta^(1/2) div u]`,
+    /// corrected: twice that).
     #[inline]
     pub fn chi(&self, nu: R, theta: R, div_u: R) -> R {
-        let f = R::from_f64;
-        let sth = theta.sqrt();
-        let pref = (R::ONE - self.e * self.e) / (f(4.0) * (R::TWO * R::PI).sqrt());
-        pref * nu
-            * nu
-            * radial(nu).v
-            * sth
-            * (f(4.0) * theta - f(3.0) * (R::PI / R::TWO).sqrt() * sth * div_u)
+        let nu2g = nu * nu * radial(nu).v;
+        nu2g * theta * (self.chi0_c * theta.sqrt() - self.chi1_c * div_u)
     }
 
     #[inline]
@@ -349,25 +448,28 @@ mod tests {
 
     #[test]
     fn values_match_the_jets() {
-        let c = Coefficients::new(0.798f64).unwrap();
-        for &nu in &[0.0, 0.01, 0.12, 0.5, 0.87] {
-            let (v, t) = (c.values(nu), c.at(nu));
-            // Same formulas, different association: rounding only.
-            let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * (1.0 + b.abs());
-            assert!(close(v.g, t.g.v) && close(v.p, t.p.v) && close(v.dp, t.p.d));
-            assert!(close(v.eta, t.eta.v) && close(v.mu, t.mu.v));
-            assert!(close(v.kappa, t.kappa.v) && close(v.lambda, t.lambda.v));
+        for set in [CoefficientSet::Printed, CoefficientSet::Corrected] {
+            let c = Coefficients::new(0.798f64, set).unwrap();
+            for &nu in &[0.0, 0.01, 0.12, 0.5, 0.87] {
+                let (v, t) = (c.values(nu), c.at(nu));
+                // Same formulas, different association: rounding only.
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * (1.0 + b.abs());
+                assert!(close(v.g, t.g.v) && close(v.p, t.p.v) && close(v.dp, t.p.d));
+                assert!(close(v.eta, t.eta.v) && close(v.mu, t.mu.v));
+                assert!(close(v.kappa, t.kappa.v) && close(v.lambda, t.lambda.v));
+                assert!(close(v.chi0, t.chi0.v) && close(v.chi1, t.chi1.v));
+            }
         }
     }
 
     #[test]
     fn rejects_bad_restitution() {
         assert_eq!(
-            Coefficients::new(1.2f64),
+            Coefficients::new(1.2f64, CoefficientSet::Corrected),
             Err(CoeffError::RestitutionOutOfRange)
         );
         assert_eq!(
-            Coefficients::with_rotation(0.85f64, -0.1),
+            Coefficients::with_rotation(0.85f64, -0.1, CoefficientSet::Printed),
             Err(CoeffError::FrictionOutOfRange)
         );
     }

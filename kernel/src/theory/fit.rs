@@ -20,7 +20,7 @@
 //! The sign of tau follows the measured shear: u_x increasing with y means tau < 0.
 
 use crate::solve::root::brent;
-use crate::theory::coeffs::Coefficients;
+use crate::theory::coeffs::{CoefficientSet, Coefficients};
 use crate::theory::steady::{Couette, Method, SteadyError, SteadySolution};
 use crate::Real;
 use core::fmt;
@@ -55,6 +55,8 @@ pub struct FitOptions<R> {
     pub e_range: Option<(R, R)>,
     /// Relative tolerance on log eps and on e (default 1e-6).
     pub tol: R,
+    /// Transport coefficients (default corrected).
+    pub set: CoefficientSet,
 }
 
 impl<R: Real> FitOptions<R> {
@@ -68,6 +70,7 @@ impl<R: Real> FitOptions<R> {
             eps_scan: 24,
             e_range: None,
             tol: R::from_f64(1e-6),
+            set: CoefficientSet::Corrected,
         }
     }
 }
@@ -207,7 +210,7 @@ pub fn fit<R: Real>(
     };
     // Final profile at the best point for the per-field RMS.
     let eps = le_best.exp();
-    let c = Coefficients::new(e_best).map_err(|e| FitError::NoSolution(e.into()))?;
+    let c = Coefficients::new(e_best, opts.set).map_err(|e| FitError::NoSolution(e.into()))?;
     let p = best.q * best.q;
     let tau = tau_sign * eps.sqrt() * p;
     let prob = Couette::new(c, p, tau, opts.height).map_err(FitError::NoSolution)?;
@@ -264,7 +267,7 @@ impl<R: Real> Ctx<'_, '_, R> {
         scratch: &mut FitScratch<'_, R>,
         solves: &mut u32,
     ) -> Result<Eval<R>, SteadyError<R>> {
-        let c = Coefficients::new(e)?;
+        let c = Coefficients::new(e, self.opts.set)?;
         let prob = Couette::new(c, R::ONE, self.tau_sign * eps.sqrt(), self.opts.height)?;
         *solves += 1;
         let sol = prob.solve(self.opts.nu_bar, Method::Quadrature, R::from_f64(1e-12))?;

@@ -15,12 +15,12 @@
 //! ```text
 //! d/dy [F(nu) dnu/dy] = G(nu)
 //! F(nu) = P^(-3/2) [kappa P'/P - lambda]                       (6.14, corrected)
-//! G(nu) = 2 eps P^(1/2) / mu - (1 - e) eta P^(-3/2),   eps = (tau/p)^2     (6.13), (6.15)
+//! G(nu) = 2 eps P^(1/2) / mu - chi0 P^(-3/2),   eps = (tau/p)^2              (6.13), (6.15)
 //! ```
 //!
 //! so the density profile depends only on e, eps, the channel height and the mean nu_bar;
 //! p then scales theta and, with tau, u_x. G(nu) < 0 (dissipation beats heating) exactly when
-//! eps < eps_c(nu) = (1 - e) eta mu / (2 P^2), the eps of uniform shear at nu
+//! eps < eps_c(nu) = chi0 mu / (2 P^2), the eps of uniform shear at nu
 //! ([`crate::theory::uniform::critical_eps`]).
 //!
 //! # The solution with one central cluster
@@ -57,6 +57,8 @@
 use crate::solve::ode::{Dopri5, OdeError, OdeOptions};
 use crate::solve::quad::{GaussPanel, Legendre, M};
 use crate::solve::root::{brent, RootError};
+#[cfg(test)]
+use crate::theory::coeffs::CoefficientSet;
 use crate::theory::coeffs::{CoeffError, Coefficients, CLOSE_PACKING};
 use crate::Real;
 use core::fmt;
@@ -350,13 +352,13 @@ impl<R: Real> Couette<R> {
         let p32 = pn * sp;
         Local {
             f: (t.kappa * t.dp / pn - t.lambda) / p32,
-            g: R::TWO * self.eps * sp / t.mu - (R::ONE - self.c.e()) * t.eta / p32,
+            g: R::TWO * self.eps * sp / t.mu - t.chi0 / p32,
             dudy: self.dudy_c * sp / t.mu,
             theta: self.p / pn,
         }
     }
 
-    /// eps_c(nu) = (1 - e) eta mu / (2 P^2): G(nu) < 0 iff eps < eps_c(nu).
+    /// eps_c(nu) = chi0 mu / (2 P^2): G(nu) < 0 iff eps < eps_c(nu).
     pub fn critical_eps(&self, nu: R) -> R {
         crate::theory::uniform::critical_eps(&self.c, nu)
     }
@@ -645,9 +647,9 @@ impl<R: Real> Couette<R> {
     /// nu_bar = 0.12, Delta = 180:
     ///
     /// ```
-    /// use granshear_kernel::theory::coeffs::Coefficients;
+    /// use granshear_kernel::theory::coeffs::{CoefficientSet, Coefficients};
     /// use granshear_kernel::theory::steady::{Couette, Method};
-    /// let c = Coefficients::with_rotation(0.85f64, 0.2).unwrap();
+    /// let c = Coefficients::with_rotation(0.85f64, 0.2, CoefficientSet::Printed).unwrap();
     /// let prob = Couette::new(c, 0.10, -0.0017, 180.0).unwrap();
     /// let sol = prob.solve(0.12, Method::Quadrature, 1e-12).unwrap();
     /// assert!((sol.profile.nu0 - 0.871939).abs() < 1e-6);
@@ -958,7 +960,7 @@ mod tests {
 
     #[test]
     fn g_is_negative_exactly_below_the_critical_eps() {
-        let c = Coefficients::new(0.798f64).unwrap();
+        let c = Coefficients::new(0.798f64, CoefficientSet::Printed).unwrap();
         for &nu in &[0.01, 0.12, 0.31, 0.6, 0.85] {
             let probe = Couette::new(c, 1.0, -1e-3, 180.0).unwrap();
             let ec = probe.critical_eps(nu);
@@ -975,7 +977,7 @@ mod tests {
 
     #[test]
     fn rejects_bad_parameters_and_grids() {
-        let c = Coefficients::new(0.798f64).unwrap();
+        let c = Coefficients::new(0.798f64, CoefficientSet::Printed).unwrap();
         assert_eq!(
             Couette::new(c, 0.0, -1e-3, 180.0).err(),
             Some(SteadyError::InvalidPressure)

@@ -4,20 +4,20 @@
 //! equation of (5.51) reduces to viscous heating = collisional dissipation:
 //!
 //! ```text
-//! -P_xy a = chi   with   P_xy = -mu(nu) theta^(1/2) a / 2,   chi = (1 - e) eta(nu) theta^(3/2)
-//! => a^2 = 2 (1 - e) eta(nu) theta / mu(nu)                                        (7.1)
-//! => a   = (2/pi)^(1/4) sqrt((1 - e^2) g(nu) / mu(nu)) nu theta^(1/2)      (9.10, corrected)
-//! tau = P_xy = -mu(nu)^(3/2) a^2 / (2 sqrt(2 (1 - e) eta(nu)))
-//!            = -(pi/2)^(1/4) mu^(3/2) / (2 (1 - e^2)^(1/2) nu g^(1/2)) a^2      (9.11, corrected)
+//! -P_xy a = chi   with   P_xy = -mu(nu) theta^(1/2) a / 2,   chi = chi0(nu) theta^(3/2)
+//! => a^2 = 2 chi0(nu) theta / mu(nu)                                                (7.1)
+//! tau = P_xy = -mu(nu)^(3/2) a^2 / (2 sqrt(2 chi0(nu)))
 //! ```
 //!
-//! The printed (9.10) and (9.11) lack the factors (2/pi)^(1/4) = 0.8932 and (pi/2)^(1/4) =
-//! 1.1195 respectively: they follow from eta = (1 + e) nu^2 g / sqrt(2 pi) (table 5.1), whose
-//! 1/sqrt(2 pi) the printed forms drop. The printed shear rate is 1.1195 times too large at given
-//! theta, the printed Bagnold prefactor 0.8932 times the true one. Both printed forms are
-//! available as [`printed_shear_rate`] and [`printed_bagnold_prefactor`] for comparison.
+//! With the printed set chi0 = (1 - e) eta = (1 - e^2) nu^2 g / sqrt(2 pi) (6.12), which gives
+//! a = (2/pi)^(1/4) sqrt((1 - e^2) g / mu) nu theta^(1/2) and tau = -(pi/2)^(1/4) mu^(3/2) /
+//! (2 (1 - e^2)^(1/2) nu g^(1/2)) a^2: the printed (9.10) and (9.11) lack the factors
+//! (2/pi)^(1/4) = 0.8932 and (pi/2)^(1/4) = 1.1195, because they drop the 1/sqrt(2 pi) of eta
+//! (table 5.1). With the corrected chi0 = (1 - e^2) sqrt(2/pi) nu^2 g the shear rate at given
+//! theta is sqrt(2) times the printed set's. The printed forms are available as
+//! [`printed_shear_rate`] and [`printed_bagnold_prefactor`] for comparison.
 //!
-//! The ratio eps = (tau / P_yy)^2 of the uniform state, `(1 - e) eta mu / (2 p(nu)^2)`, is the
+//! The ratio eps = (tau / P_yy)^2 of the uniform state, `chi0 mu / (2 p(nu)^2)`, is the
 //! critical eps of the steady problem ([`crate::theory::steady`]).
 
 use crate::theory::coeffs::Coefficients;
@@ -43,7 +43,7 @@ impl<R: Real> UniformShear<R> {
     /// For e = 1 there is no dissipation and theta is infinite.
     pub fn from_shear_rate(c: &Coefficients<R>, nu: R, a: R) -> Self {
         let t = c.at(nu);
-        let theta = a * a * t.mu.v / (R::TWO * (R::ONE - c.e()) * t.eta.v);
+        let theta = a * a * t.mu.v / (R::TWO * t.chi0.v);
         Self::build(c, nu, a, theta)
     }
 
@@ -70,18 +70,18 @@ impl<R: Real> UniformShear<R> {
     }
 }
 
-/// Shear rate of uniform shear (7.1): `a = sqrt(2 (1 - e) eta theta / mu)`.
+/// Shear rate of uniform shear (7.1): `a = sqrt(2 chi0 theta / mu)`.
 pub fn shear_rate<R: Real>(c: &Coefficients<R>, nu: R, theta: R) -> R {
     let t = c.at(nu);
-    (R::TWO * (R::ONE - c.e()) * t.eta.v * theta / t.mu.v).sqrt()
+    (R::TWO * t.chi0.v * theta / t.mu.v).sqrt()
 }
 
 /// Bagnold prefactor B with tau = -B a^2 (derived, see the module doc):
-/// `B = mu^(3/2) / (2 sqrt(2 (1 - e) eta))`.
+/// `B = mu^(3/2) / (2 sqrt(2 chi0))`.
 pub fn bagnold_prefactor<R: Real>(c: &Coefficients<R>, nu: R) -> R {
     let t = c.at(nu);
     let mu = t.mu.v;
-    mu * mu.sqrt() / (R::TWO * (R::TWO * (R::ONE - c.e()) * t.eta.v).sqrt())
+    mu * mu.sqrt() / (R::TWO * (R::TWO * t.chi0.v).sqrt())
 }
 
 /// Shear stress of uniform shear at rate `a`: tau = -B a^2.
@@ -104,9 +104,9 @@ pub fn printed_bagnold_prefactor<R: Real>(c: &Coefficients<R>, nu: R) -> R {
     mu * mu.sqrt() / (R::TWO * (R::ONE - e * e).sqrt() * nu * t.g.v.sqrt())
 }
 
-/// Critical eps = (tau / P_yy)^2 of uniform shear at `nu`: `(1 - e) eta mu / (2 p(nu)^2)`.
+/// Critical eps = (tau / P_yy)^2 of uniform shear at `nu`: `chi0 mu / (2 p(nu)^2)`.
 /// In the steady problem G(nu) < 0 (dissipation beats heating) exactly when eps < this value.
 pub fn critical_eps<R: Real>(c: &Coefficients<R>, nu: R) -> R {
     let t = c.at(nu);
-    (R::ONE - c.e()) * t.eta.v * t.mu.v / (R::TWO * t.p.v * t.p.v)
+    t.chi0.v * t.mu.v / (R::TWO * t.p.v * t.p.v)
 }

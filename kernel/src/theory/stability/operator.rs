@@ -2,10 +2,11 @@
 //!
 //! Base state (SPEC 6, thesis (7.1)): nu = nu0, u_x = a y, u_y = 0, theta = theta0, with the
 //! shear rate fixed by the energy balance, viscous heating mu0 theta0^(1/2) a^2 / 2 = collisional
-//! loss chi0 = (1-e) eta0 theta0^(3/2):
+//! loss chi0(nu0) theta0^(3/2) (chi0 = (1-e) eta0 printed, 2 (1-e) eta0 corrected;
+//! [`coeffs::CoefficientSet`]):
 //!
 //! ```text
-//! a^2 = 2 (1-e) eta0 theta0 / mu0,     tau0 = P_xy^0 = -mu0 theta0^(1/2) a / 2.
+//! a^2 = 2 chi0 theta0 / mu0,     tau0 = P_xy^0 = -mu0 theta0^(1/2) a / 2.
 //! ```
 //!
 //! A perturbation X = (nu', u_x', u_y', theta') is a *shearing* Fourier mode
@@ -23,14 +24,17 @@
 //!
 //! with `pnu = theta0 dp/dnu`, `pth = p(nu0)`, `l = mu'(nu0) theta0^(1/2) / (2 nu0)`,
 //! `m = mu0 theta0^(1/2) / (2 nu0)`, `n = mu0 theta0^(-1/2) / (4 nu0)`,
-//! `q = (eta0 + mu0) theta0^(1/2) / nu0`, `q' = (eta0 + mu0/2) theta0^(1/2) / nu0`,
-//! `w = (-2 p0 theta0 + (3/2) sqrt(pi/2) (1-e) eta0 theta0) / nu0`,
-//! `alpha1 = (a^2 mu'(nu0) theta0^(1/2) - 2 (1-e) eta'(nu0) theta0^(3/2)) / nu0`,
-//! `alpha2 = (a^2 mu0 theta0^(-1/2) / 2 - 3 (1-e) eta0 theta0^(1/2)) / nu0 = -2 (1-e) eta0 theta0^(1/2) / nu0`,
+//! `q = (eta0 + mu0) theta0^(1/2) / nu0`, `q' = (eta0 + mu0/2) theta0^(1/2) / nu0` (full strain
+//! rate, printed set; with the corrected set's traceless strain rate `q = (eta0 + mu0/2)
+//! theta0^(1/2) / nu0`, `q' = eta0 theta0^(1/2) / nu0`),
+//! `w = (-2 p0 theta0 + 2 chi1(nu0) theta0) / nu0`,
+//! `alpha1 = (a^2 mu'(nu0) theta0^(1/2) - 2 chi0'(nu0) theta0^(3/2)) / nu0`,
+//! `alpha2 = (a^2 mu0 theta0^(-1/2) / 2 - 3 chi0 theta0^(1/2)) / nu0 = -2 chi0 theta0^(1/2) / nu0`,
 //! `beta1 = 2 lambda0 theta0^(3/2) / nu0`, `beta2 = 2 kappa0 theta0^(1/2) / nu0`.
 //!
 //! [`Variant::Printed`] builds the matrix exactly as the thesis prints it (table 7.2 and the
-//! matrix after (7.27)), with its sign and factor errors, so that the two can be compared.
+//! matrix after (7.27)), with its sign and factor errors and the printed (1-e) eta0 for chi0,
+//! so that the two can be compared; it is meant for the printed coefficient set.
 //!
 //! Scaling (tested): under theta0 -> c^2 theta0 the operator obeys
 //! `L(c^2 theta0) = c D L(theta0) D^-1`, `D = diag(1, c, c, c^2)`, so every growth rate scales as
@@ -92,12 +96,13 @@ pub struct BaseState<R> {
 
 impl<R: Real> BaseState<R> {
     /// The uniform state of area fraction `nu0` in (0, close packing], restitution `e` in
-    /// [0, 1] (bare or e_eff) and temperature `theta0` > 0.
+    /// [0, 1] (bare or e_eff), temperature `theta0` > 0 and coefficient set `set`.
     ///
     /// ```
+    /// use granshear_kernel::theory::coeffs::CoefficientSet;
     /// use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
     /// use granshear_kernel::theory::stability::dispersion::spectrum;
-    /// let b = BaseState::new(0.12f64, 0.798, 1.0).unwrap();
+    /// let b = BaseState::new(0.12f64, 0.798, 1.0, CoefficientSet::Printed).unwrap();
     /// assert!((b.a - 0.133_252_196_5).abs() < 1e-10);
     /// let c = Coefficients::new(&b, Variant::Derived);
     /// // alpha2 = -2 (1-e) eta0 theta0^(1/2) / nu0: a uniform temperature perturbation decays.
@@ -106,8 +111,8 @@ impl<R: Real> BaseState<R> {
     /// let s = spectrum(&c, 0.0, 0.0).unwrap();
     /// assert!((s.values[3].re - c.alpha2).abs() < 1e-12);
     /// ```
-    pub fn new(nu0: R, e: R, theta0: R) -> Result<Self, BaseError> {
-        let jr = coeffs::Coefficients::new(e).map_err(|_| BaseError::Restitution)?;
+    pub fn new(nu0: R, e: R, theta0: R, set: coeffs::CoefficientSet) -> Result<Self, BaseError> {
+        let jr = coeffs::Coefficients::new(e, set).map_err(|_| BaseError::Restitution)?;
         if !(nu0 > R::ZERO && nu0 <= R::from_f64(CLOSE_PACKING)) {
             return Err(BaseError::Density);
         }
@@ -212,16 +217,22 @@ impl<R: Real> Coefficients<R> {
         let l = t.mu.d * sq / (two * nu0);
         let m = t.mu.v * sq / (two * nu0);
         let n = t.mu.v / (sq * four * nu0);
-        let q = (t.eta.v + t.mu.v) * sq / nu0;
-        let q_prime = (t.eta.v + t.mu.v * half) * sq / nu0;
+        let (q, q_prime) = if b.jr.traceless_strain() {
+            ((t.eta.v + t.mu.v * half) * sq / nu0, t.eta.v * sq / nu0)
+        } else {
+            (
+                (t.eta.v + t.mu.v) * sq / nu0,
+                (t.eta.v + t.mu.v * half) * sq / nu0,
+            )
+        };
         let beta1 = two * t.lambda.v * th * sq / nu0;
         let beta2 = two * t.kappa.v * sq / nu0;
         let a2 = a * a;
         let (w, alpha1, alpha2, printed_advection) = match variant {
             Variant::Derived => (
-                (-two * t.p.v * th + three * half * sqrt_pi_2 * one_e * t.eta.v * th) / nu0,
-                (a2 * t.mu.d * sq - two * one_e * t.eta.d * th * sq) / nu0,
-                (a2 * t.mu.v * half / sq - three * one_e * t.eta.v * sq) / nu0,
+                (-two * t.p.v * th + two * t.chi1.v * th) / nu0,
+                (a2 * t.mu.d * sq - two * t.chi0.d * th * sq) / nu0,
+                (a2 * t.mu.v * half / sq - three * t.chi0.v * sq) / nu0,
                 false,
             ),
             Variant::Printed => (

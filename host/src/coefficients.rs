@@ -1,0 +1,25 @@
+//! The `--coefficients printed|corrected` option shared by every command that uses the kinetic
+//! theory (kernel `theory::coeffs::CoefficientSet`; docs/theory.md).
+
+use clap::ValueEnum;
+use granshear_kernel::theory::coeffs::CoefficientSet;
+
+/// Which transport coefficients the theory uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum CoefficientsArg {
+    /// Table 5.1 and (5.50) as the thesis prints them (to redraw its figures as published).
+    Printed,
+    /// Derived from the 2D collision integrals: chi twice (5.50), traceless strain rate,
+    /// first-Sonine kinetic viscosity (docs/theory.md).
+    #[default]
+    Corrected,
+}
+
+impl From<CoefficientsArg> for CoefficientSet {
+    fn from(a: CoefficientsArg) -> Self {
+        match a {
+            CoefficientsArg::Printed => CoefficientSet::Printed,
+            CoefficientsArg::Corrected => CoefficientSet::Corrected,
+        }
+    }
+}
