@@ -11,6 +11,7 @@
 
 pub mod coeffs;
 pub mod fit;
+pub mod relax;
 pub mod stability;
 pub mod steady;
 pub mod uniform;
