@@ -23,7 +23,11 @@
 //!   printed eta is the Enskog bulk viscosity and the printed 1/pi term of mu its collisional
 //!   shear viscosity); and the kinetic part of mu with the first-Sonine collision frequency
 //!   (1 + e)(7 - 3e)/8 instead of the printed (7 - 3e)/4, i.e. the printed 1/((7-3e) g) and its
-//!   two cross terms times 2/(1 + e). p, eta, kappa and lambda are the printed ones in both sets.
+//!   two cross terms times 2/(1 + e); and the collisional conductivity half the printed one,
+//!   (1 + e) nu^2 g / (2 sqrt(2 pi)) (the 1/(2 pi) of table 5.1's kappa reads 1/(4 pi); this is
+//!   Gass's 2D Enskog value (4/pi) nu^2 g kappa(0) at e = 1). p, eta, lambda and the kinetic
+//!   part of kappa are the printed ones in both sets. Every collisional part is checked by a
+//!   Monte Carlo evaluation of the Enskog integrals (tests/collision_integrals.rs).
 //!
 //! Elastic dilute limits (both sets): mu(0) = sqrt(pi/2)/4, twice the 2D Chapman-Enskog shear
 //! viscosity of hard discs, and `kappa(0) = sqrt(2 pi)/8`, the 2D Chapman-Enskog conductivity
@@ -232,9 +236,15 @@ impl<R: Real> Coefficients<R> {
         // Kinetic part of mu: sqrt(pi/2) / ((7 - 3e) g) as printed; with the first-Sonine
         // collision frequency (1 + e)(7 - 3e)/8, 2 sqrt(pi/2) / ((1 + e)(7 - 3e) g).
         // Its two cross terms carry the same prefactor (module doc).
-        let (mu_k, chi_factor) = match set {
-            CoefficientSet::Printed => (sqrt_pi_2 / s7, R::ONE),
-            CoefficientSet::Corrected => (R::TWO * sqrt_pi_2 / (one_e * s7), R::TWO),
+        // Collisional conductivity (1 + e) nu^2 g / sqrt(2 pi) as printed (the 1/(2 pi) term);
+        // the Enskog integral gives half that, (1 + e) nu^2 g / (2 sqrt(2 pi)) (module doc).
+        let (mu_k, chi_factor, kappa_coll) = match set {
+            CoefficientSet::Printed => (sqrt_pi_2 / s7, R::ONE, R::ONE / (R::TWO * pi)),
+            CoefficientSet::Corrected => (
+                R::TWO * sqrt_pi_2 / (one_e * s7),
+                R::TWO,
+                R::ONE / (f(4.0) * pi),
+            ),
         };
         let one_e2 = (R::ONE - e) * one_e;
         Ok(Coefficients {
@@ -253,8 +263,7 @@ impl<R: Real> Coefficients<R> {
                 sqrt_2pi / (one_e * s19),
                 sqrt_2pi * f(3.0) * (R::TWO * e * e + e + R::ONE) / (f(8.0) * s19),
                 sqrt_2pi
-                    * (f(9.0) * one_e * (R::TWO * e - R::ONE) / (f(32.0) * s19)
-                        + R::ONE / (R::TWO * pi))
+                    * (f(9.0) * one_e * (R::TWO * e - R::ONE) / (f(32.0) * s19) + kappa_coll)
                     * one_e,
             ],
             lambda_c: -sqrt_pi_2 * f(3.0) * e * (R::ONE - e) / (f(16.0) * s19),
@@ -327,7 +336,8 @@ impl<R: Real> Coefficients<R> {
     }
 
     /// kappa(nu) = sqrt(2 pi) [1/((1+e)(19 - 15e) g) + 3(2e^2+e+1) nu/(8(19 - 15e))
-    /// + (9(1+e)(2e-1)/(32(19 - 15e)) + 1/(2 pi))(1+e) nu^2 g] (table 5.1).
+    /// + (9(1+e)(2e-1)/(32(19 - 15e)) + K)(1+e) nu^2 g] with K = 1/(2 pi) as printed (table
+    /// 5.1) and 1/(4 pi) corrected (module doc).
     #[inline]
     pub fn kappa(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
