@@ -335,8 +335,8 @@ impl<R: Real> Coefficients<R> {
         self.poly3(&self.mu_c, x, g, x * x * g)
     }
 
-    /// kappa(nu) = sqrt(2 pi) [1/((1+e)(19 - 15e) g) + 3(2e^2+e+1) nu/(8(19 - 15e))
-    /// + (9(1+e)(2e-1)/(32(19 - 15e)) + K)(1+e) nu^2 g] with K = 1/(2 pi) as printed in
+    /// kappa(nu) = sqrt(2 pi) [1/((1+e)(19 - 15e) g) + 3(2e^2+e+1) nu/(8(19 - 15e)) +
+    /// (9(1+e)(2e-1)/(32(19 - 15e)) + K)(1+e) nu^2 g] with K = 1/(2 pi) as printed in
     /// table 5.1 and K = 1/(4 pi) corrected (module doc).
     #[inline]
     pub fn kappa(&self, nu: R) -> Jet<R> {
