@@ -32,6 +32,9 @@ pub enum Command {
     /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
     /// channel heights.
     Stability(crate::stability::StabilityArgs),
+    /// The 1D time-dependent hydrodynamics with Johnson-Jackson walls (thesis ch. 8), from a
+    /// uniform gas or a DEM run's profiles; with --compare, beside the DEM.
+    Relax(crate::relax::RelaxArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -48,6 +51,7 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Collide(args)) => crate::collide::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Stability(args)) => crate::stability::run(args),
+        Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
     }
 }
 

@@ -8,6 +8,7 @@ mod collide;
 mod output;
 mod plot;
 mod plot_stress;
+mod relax;
 mod run;
 mod scene;
 mod stability;

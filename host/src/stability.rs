@@ -730,6 +730,7 @@ where
     heatmap::write_svg(
         &svg,
         &Heatmap {
+            z_range: None,
             title,
             x_label: par_name,
             y_label: "k_y",
@@ -840,6 +841,7 @@ fn map(a: &MapArgs) -> Result<(), String> {
     heatmap::write_svg(
         &svg,
         &Heatmap {
+            z_range: None,
             title: &title,
             x_label: "e",
             y_label: "nu0",
@@ -1017,6 +1019,7 @@ fn kelvin(a: &KelvinArgs) -> Result<(), String> {
             heatmap::write_svg(
                 &svg,
                 &Heatmap {
+                    z_range: None,
                     title: &title,
                     x_label: "k_x0",
                     y_label: "k_y0",

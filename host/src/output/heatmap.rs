@@ -45,6 +45,9 @@ pub struct Heatmap<'a> {
     pub values: &'a [f64],
     /// Colour map.
     pub colours: ColourMap,
+    /// Fixed colour range (min, max); `None`: the finite values' extremes. A fixed range puts
+    /// two maps on the same scale (values beyond it take the end colours).
+    pub z_range: Option<(f64, f64)>,
 }
 
 /// Odd, so that zero maps to the exact middle level (white in the diverging map).
@@ -127,7 +130,7 @@ pub fn write_svg(path: &Path, map: &Heatmap<'_>) -> Result<()> {
     let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| ctx(&e))?;
     let (main, bar) = root.split_horizontally(760);
-    let (lo, hi) = extremes(map.values);
+    let (lo, hi) = map.z_range.unwrap_or_else(|| extremes(map.values));
     let (x0, x1) = map.x_range;
     let (y0, y1) = map.y_range;
     let mut chart = ChartBuilder::on(&main)
@@ -251,6 +254,7 @@ mod tests {
         let path = dir.join("m.svg");
         let values: Vec<f64> = (0..12).map(|k| k as f64 - 5.0).collect();
         let mut map = Heatmap {
+            z_range: None,
             title: "t",
             x_label: "x",
             y_label: "y",

@@ -46,6 +46,16 @@ pub fn grid(t: &[f64], y: &[f64], v: &[f64]) -> Result<Grid> {
 }
 
 impl Grid {
+    /// The (min, max) of the finite values.
+    pub fn extremes(&self) -> (f64, f64) {
+        self.values
+            .iter()
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            })
+    }
+
     /// Averages groups of consecutive intervals so that at most `max_cols` columns remain (the
     /// last group may be shorter); non-finite values are left out of the averages. Keeps a map
     /// of thousands of intervals readable and its SVG small.
@@ -88,6 +98,18 @@ impl Grid {
 
 /// Draws the grid as an SVG map; `diverging` puts white at zero (signed fields).
 pub fn write_svg(path: &Path, g: &Grid, title: &str, z_label: &str, diverging: bool) -> Result<()> {
+    write_svg_scaled(path, g, title, z_label, diverging, None)
+}
+
+/// As [`write_svg`] with a fixed colour range (to draw two maps on one scale).
+pub fn write_svg_scaled(
+    path: &Path,
+    g: &Grid,
+    title: &str,
+    z_label: &str,
+    diverging: bool,
+    z_range: Option<(f64, f64)>,
+) -> Result<()> {
     let (nt, ny) = (g.t.len(), g.y.len());
     let half = |v: &[f64]| {
         if v.len() > 1 {
@@ -114,6 +136,7 @@ pub fn write_svg(path: &Path, g: &Grid, title: &str, z_label: &str, diverging: b
             } else {
                 ColourMap::Sequential
             },
+            z_range,
         },
     )
 }

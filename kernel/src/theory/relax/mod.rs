@@ -393,6 +393,13 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
         step::rk4_limit(rho, c, self.h)
     }
 
+    /// The largest dt [`Integrator::Rkc`] accepts for the current state (its CFL limit; the
+    /// diffusion costs stages instead).
+    pub fn rkc_limit(&self) -> R {
+        let (_, c) = rhs::stiffness::<R, M>(self.state, &self.channel, &self.coeffs, self.h);
+        step::rkc_cfl_limit(c, self.h)
+    }
+
     /// Advances by one step of `dt` with `integrator`; returns the number of right-hand-side
     /// evaluations it took.
     pub fn step(&mut self, dt: R, integrator: Integrator) -> Result<u32, RelaxError<R>> {

@@ -25,6 +25,11 @@ pub(super) fn rk4_limit<R: Real>(rho: R, signal: R, h: R) -> R {
 /// is thin along the imaginary axis).
 const RKC_CFL: f64 = 0.5;
 
+/// RKC's CFL limit of dt for the signal speed `signal`.
+pub(super) fn rkc_cfl_limit<R: Real>(signal: R, h: R) -> R {
+    R::from_f64(RKC_CFL) * h / signal.max(R::MIN_POSITIVE)
+}
+
 /// The most RKC stages per step.
 const RKC_MAX_STAGES: u32 = 400;
 
@@ -76,7 +81,7 @@ pub(super) fn advance<R: Real, M: Model>(
             Ok(4)
         }
         Integrator::Rkc => {
-            let cfl_limit = R::from_f64(RKC_CFL) * r.h / signal.max(R::MIN_POSITIVE);
+            let cfl_limit = rkc_cfl_limit(signal, r.h);
             if dt > cfl_limit {
                 return Err(RelaxError::Unstable {
                     dt,
