@@ -15,3 +15,4 @@ pub mod relax;
 pub mod stability;
 pub mod steady;
 pub mod uniform;
+pub mod walled;
