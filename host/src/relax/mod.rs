@@ -15,6 +15,7 @@ use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients};
 use granshear_kernel::theory::relax::{Channel, Full, Integrator, Model, Relax, Simplified, Walls};
 use indicatif::{ProgressBar, ProgressStyle};
 use initial::Initial;
+use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -212,7 +213,7 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
     );
     println!("relax: {label}\ninitial: {}", start.note);
     let t0 = Instant::now();
-    let (res, series) = match a.model {
+    let (res, series, failure) = match a.model {
         ModelArg::Full => integrate::<Full>(a, channel, coeffs, &start)?,
         ModelArg::Simplified => integrate::<Simplified>(a, channel, coeffs, &start)?,
     };
@@ -228,18 +229,28 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
          mass drift {:.2e}\n",
         comments[0],
         comments[1],
-        a.time,
+        res.t.last().copied().unwrap_or(0.0),
         wall.as_secs_f64(),
         res.steps,
         res.evals,
         res.mass_drift
     );
+    if let Some(err) = &failure {
+        let _ = writeln!(
+            summary,
+            "stopped at t = {}: {err} (the outputs hold the evolution up to there)",
+            res.t.last().copied().unwrap_or(0.0)
+        );
+    }
     write_maps(&out, &res, &label, cmp.as_deref(), t_dem, &mut summary)?;
     std::fs::write(out.file("summary.txt")?, &summary)
         .map_err(|err| anyhow::anyhow!("writing summary.txt in {}: {err}", out.path().display()))?;
     print!("{summary}");
     println!("wrote {}", out.path().display());
-    Ok(())
+    match failure {
+        Some(err) => bail!("the relaxation stopped early: {err}"),
+        None => Ok(()),
+    }
 }
 
 fn check_args(a: &RelaxArgs) -> Result<()> {
@@ -275,12 +286,15 @@ fn check_args(a: &RelaxArgs) -> Result<()> {
 
 type Series = [Vec<f64>; 6];
 
+/// The outcome so far, the time series, and the error that stopped the run early, if any.
+type Integrated = (Outcome, Series, Option<String>);
+
 fn integrate<M: Model>(
     a: &RelaxArgs,
     channel: Channel<f64>,
     coeffs: Coefficients<f64>,
     start: &initial::Profiles,
-) -> Result<(Outcome, Series)> {
+) -> Result<Integrated> {
     let n = channel.cells;
     let mut state = vec![0.0; 4 * n];
     let mut work = vec![0.0; Relax::<f64, M>::WORK_PER_CELL * n];
@@ -330,7 +344,8 @@ fn integrate<M: Model>(
         );
         b
     });
-    for j in 1..=outputs {
+    let mut failure = None;
+    'outputs: for j in 1..=outputs {
         let t_next = (j as f64 * a.every).min(a.time);
         while r.time() < t_next - 1e-12 * t_next.max(1.0) {
             let dt_want = match (a.dt, integ) {
@@ -339,7 +354,13 @@ fn integrate<M: Model>(
                 (None, _) => 0.9 * r.rkc_limit(),
             };
             let dt = dt_want.min(t_next - r.time());
-            res.evals += u64::from(r.step(dt, integ).map_err(|e| anyhow::anyhow!("{e}"))?);
+            match r.step(dt, integ) {
+                Ok(evals) => res.evals += u64::from(evals),
+                Err(e) => {
+                    failure = Some(e.to_string());
+                    break 'outputs;
+                }
+            }
             res.steps += 1;
         }
         record(&r, &mut res, &mut series);
@@ -352,7 +373,7 @@ fn integrate<M: Model>(
         b.finish_and_clear();
     }
     res.mass_drift = (r.totals()[0] - m0) / m0;
-    Ok((res, series))
+    Ok((res, series, failure))
 }
 
 fn write_output(
