@@ -35,6 +35,9 @@ pub enum Command {
     /// The 1D time-dependent hydrodynamics with Johnson-Jackson walls (thesis ch. 8), from a
     /// uniform gas or a DEM run's profiles; with --compare, beside the DEM.
     Relax(crate::relax::RelaxArgs),
+    /// The steady shear cell predicted by the theory with Johnson-Jackson walls (nothing
+    /// fitted), from a DEM run's parameters, against that run's steady state.
+    Walled(crate::walled::WalledArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -52,6 +55,7 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Stability(args)) => crate::stability::run(args),
         Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Walled(args)) => crate::walled::run(&args).map_err(|e| format!("{e:#}")),
     }
 }
 

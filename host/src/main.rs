@@ -14,6 +14,7 @@ mod scene;
 mod stability;
 mod steady;
 mod threads;
+mod walled;
 
 use clap::Parser;
 
