@@ -338,7 +338,17 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
     let prob = Couette::new(coeffs, p, tau, a.height).map_err(|err| anyhow::anyhow!("{err}"))?;
     let y = grid(a.height, a.points);
     let t0 = Instant::now();
-    let (sol, nu, th, ux) = solve_on_grid(&prob, nu_bar, method, &y)?;
+    let (sol, nu, th, ux) = match solve_on_grid(&prob, nu_bar, method, &y) {
+        Ok(s) => s,
+        // The map does not need this one solution: report why there is none and draw the map.
+        Err(err) if a.existence_map && dem.is_none() => {
+            println!("{err:#}; writing the existence map only");
+            existence_map(&out, a.height, set)?;
+            println!("wrote {}", out.path().display());
+            return Ok(());
+        }
+        Err(err) => return Err(err),
+    };
     let dt = t0.elapsed();
     let (th_lo, th_hi) = th
         .iter()
@@ -448,17 +458,19 @@ fn map_es() -> Vec<f64> {
 
 /// Existence band [eps_min, eps_max](e) for nu_bar = 0.12 and 0.24, with the dilute eps_c(0)
 /// and min_nu eps_c(nu). Columns: min/max for 0.12, min/max for 0.24, eps_c(0), min eps_c;
-/// NaN where no scanned eps in [1e-7, 0.2] has a solution.
+/// NaN where no scanned eps in [1e-7, 0.5] has a solution.
 /// e values, the six columns, steady solves used, whether any band had a gap.
 type ExistenceTable = (Vec<f64>, [Vec<f64>; 6], u32, bool);
 
 fn existence_table(height: f64, set: CoefficientSet) -> Result<ExistenceTable> {
     let es = map_es();
-    // Log-spaced below 0.01, then every 0.0025 up to 0.2 (the upper edge sits near min eps_c).
+    // Log-spaced below 0.01, then every 0.0025 up to 0.5 (the upper edge sits near min eps_c,
+    // 0.23 for the corrected set at e = 0.5).
     let scan: Vec<f64> = (0..20)
         .map(|k| 1e-7 * 10f64.powf(5.0 * k as f64 / 20.0))
-        .chain((0..=76).map(|k| 0.01 + 0.0025 * k as f64))
+        .chain((0..=196).map(|k| 0.01 + 0.0025 * k as f64))
         .collect();
+    let top = scan[scan.len() - 1];
     let mut cols: [Vec<f64>; 6] = Default::default();
     let mut solves = 0;
     let mut gap = false;
@@ -469,6 +481,12 @@ fn existence_table(height: f64, set: CoefficientSet) -> Result<ExistenceTable> {
                 .map_err(|err| anyhow::anyhow!("existence map at e = {e}, nu_bar = {nb}: {err}"))?;
             match band {
                 Some(b) => {
+                    if b.eps_max >= top {
+                        bail!(
+                            "existence map at e = {e}, nu_bar = {nb}: solutions up to the top of \
+                             the eps scan ({top}); the scan must be extended"
+                        );
+                    }
                     cols[2 * j].push(b.eps_min);
                     cols[2 * j + 1].push(b.eps_max);
                     solves += b.solves;
@@ -635,6 +653,30 @@ mod tests {
     struct Wrap {
         #[command(flatten)]
         a: SteadyArgs,
+    }
+
+    /// With the corrected set the thesis's fit (p 0.10, tau -0.0017) has no steady solution;
+    /// `--existence-map` says why and still writes the map, whose corrected upper edges lie
+    /// inside the extended eps scan.
+    #[test]
+    fn existence_map_is_written_when_the_single_solve_has_no_solution() {
+        let out = std::env::temp_dir().join(format!("granshear-steady-map-{}", std::process::id()));
+        let w = Wrap::parse_from(["x", "--existence-map", "--out", out.to_str().unwrap()]);
+        super::run(&w.a).unwrap();
+        assert!(!out.join("steady.csv").exists());
+        let c = read_columns(&out.join("existence.csv"), &["e", "eps_max_nu0.12"]).unwrap();
+        // e = 0.5: eps_max lies above the scan's former top 0.2 (where the map was cut off),
+        // and below the necessary bound max eps_c(nu0) over the admissible centres.
+        let top = c.get("eps_max_nu0.12")[0];
+        let co = Coefficients::new(0.5, CoefficientSet::Corrected).unwrap();
+        let bound = (12..=90)
+            .map(|k| critical_eps(&co, 0.01 * k as f64))
+            .fold(0.0, f64::max);
+        assert!(
+            c.get("e")[0] == 0.5 && top > 0.2 && top < bound,
+            "{top} {bound}"
+        );
+        std::fs::remove_dir_all(&out).unwrap();
     }
 
     /// A synthetic run: the model's own profile at p = 0.1, tau = -0.0017 on 180 slabs, written

@@ -47,7 +47,8 @@ pub struct FitOptions<R> {
     pub height: R,
     /// Weights (nu, theta, u_x); `None`: 1 / sum of the squared measured field.
     pub weights: Option<[R; 3]>,
-    /// Range of eps = (tau/p)^2 searched (default 1e-8 .. 0.1).
+    /// Range of eps = (tau/p)^2 searched (default 1e-8 .. 0.5: the corrected set's steady
+    /// solutions reach eps ~ 0.25 at e = 0.5, twice the printed set's, whose stop below 0.1).
     pub eps_range: (R, R),
     /// Points of the coarse log-eps scan before the golden-section refinement (default 24).
     pub eps_scan: u32,
@@ -66,7 +67,7 @@ impl<R: Real> FitOptions<R> {
             nu_bar,
             height,
             weights: None,
-            eps_range: (R::from_f64(1e-8), R::from_f64(0.1)),
+            eps_range: (R::from_f64(1e-8), R::from_f64(0.5)),
             eps_scan: 24,
             e_range: None,
             tol: R::from_f64(1e-6),
