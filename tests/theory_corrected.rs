@@ -143,6 +143,8 @@ fn corrected_steady_quadrature_agrees_with_shooting() {
         let (mut ns, mut ts, mut us) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         prob.fill(&q, &y, &mut nq, &mut tq, &mut uq).unwrap();
         prob.fill(&s, &y, &mut ns, &mut ts, &mut us).unwrap();
+        let worst = (0..n).fold(0.0f64, |w, k| w.max((nq[k] - ns[k]).abs()));
+        println!("e {e}, tau {tau}, nu_bar {nu_bar}: max |nu_quad - nu_shoot| = {worst:e}");
         for k in 0..n {
             // The 1e-6 (the printed set's agreement is ~3e-13).
             assert!((nq[k] - ns[k]).abs() < 1e-6, "e {e} y {}", y[k]);
@@ -265,6 +267,10 @@ fn corrected_banding_criterion_char_poly_against_eigenvalues() {
         let d = banding_from_char_poly(&c);
         let k = 1e-3;
         let s = banding_from_eigen(&c, k);
+        println!(
+            "nu0 {nu0} e {e}: banding sigma/k^2 {d:.6e} (char. poly), eigen / poly - 1 = {:.1e}",
+            s / (k * k) / d - 1.0
+        );
         // O(k^2) relative corrections with a large prefactor (docs/stability.md: ~400 k^2 at
         // nu0 = 0.12): 2e-3 at k = 1e-3.
         assert!(
@@ -321,6 +327,7 @@ fn corrected_banding_onset_is_where_the_pressure_at_fixed_shear_stress_peaks() {
         for set in SETS {
             let nc = onset_char_poly(e, set);
             let np = onset_pressure(e, set);
+            println!("e {e} {set}: onset {nc:.6} (char. poly), {np:.6} (pressure peak)");
             // The classical criterion against the linear operator: same density to the
             // difference step (1e-5) and the bisections.
             assert!((nc - np).abs() < 1e-6, "e {e} {set}: {nc} vs {np}");
