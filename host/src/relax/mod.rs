@@ -422,15 +422,13 @@ fn write_maps(
 ) -> Result<()> {
     let n = res.y.len();
     let nt = res.t.len();
-    for (f, (name, z, diverging)) in [
-        ("nu", "area fraction nu", false),
-        ("theta", "granular temperature theta", false),
-        ("ux", "shear velocity u_x", true),
-        ("uy", "normal velocity u_y", true),
-    ]
-    .into_iter()
-    .enumerate()
-    {
+    // Field indices as in Outcome::fields and DemInterval::fields: (nu, u_x, u_y, theta).
+    for (f, name, z, diverging) in [
+        (0, "nu", "area fraction nu", false),
+        (3, "theta", "granular temperature theta", false),
+        (1, "ux", "shear velocity u_x", true),
+        (2, "uy", "normal velocity u_y", true),
+    ] {
         // relax fields are time-major; the grid wants values[j * nt + i].
         let mut values = vec![0.0; n * nt];
         for i in 0..nt {
