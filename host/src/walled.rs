@@ -261,9 +261,11 @@ pub fn run(a: &WalledArgs) -> Result<()> {
     let (tau_dem, tau_se) = average(&dem.mean[4], &dem.se[4], bulk);
     let nu_max = dem.mean[0].iter().fold(0.0f64, |m, v| m.max(*v));
     let mut guesses = vec![[nu_max.min(0.85), p_dem.max(1e-6), tau_dem.min(-1e-7)]];
-    for nu0 in [0.2, 0.4, 0.6, 0.8] {
-        for p in [1e-3, 1e-2, 1e-1] {
-            guesses.push([nu0, p, -0.3 * p]);
+    for nu0 in [0.05, 0.08, 0.1, 0.2, 0.4, 0.6, 0.8] {
+        for p in [1e-4, 3e-4, 1e-3, 1e-2] {
+            for ratio in [0.1, 0.3, 0.6] {
+                guesses.push([nu0, p, -ratio * p]);
+            }
         }
     }
     let mut cases: Vec<(String, (f64, f64), WalledSolution<f64>)> = Vec::new();

@@ -225,11 +225,12 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
     ];
     write_output(&out, &comments, &res, &series)?;
     let mut summary = format!(
-        "{}\n{}\nintegrated to t = {} in {:.3} s: {} steps, {} right-hand-side evaluations; \
-         mass drift {:.2e}\n",
+        "{}\n{}\nintegrated to t = {} (DEM time {}) in {:.3} s: {} steps, {} right-hand-side \
+         evaluations; mass drift {:.2e}\n",
         comments[0],
         comments[1],
         res.t.last().copied().unwrap_or(0.0),
+        res.t.last().copied().unwrap_or(0.0) + t_dem,
         wall.as_secs_f64(),
         res.steps,
         res.evals,
