@@ -21,8 +21,10 @@
 //!   collision run through [`dem::Sim`] that measures e, beta, the contact time and slip.
 //! - [`theory`]: kinetic theory of the sheared granular gas (thesis ch. 5-7): Jenkins-Richman
 //!   transport coefficients, uniform shear, steady Couette flow, linear stability
-//!   ([`theory::coeffs`] with exact nu-derivatives, [`theory::uniform`] and Bagnold,
-//!   [`theory::steady`] by quadrature and shooting, [`theory::fit`] to measured profiles).
+//!   ([`theory::coeffs`] with exact nu-derivatives, as printed or corrected, [`theory::uniform`]
+//!   and Bagnold, [`theory::steady`] by quadrature and shooting, [`theory::fit`] to measured
+//!   profiles, [`theory::walled`] with Johnson-Jackson walls), and the time-dependent 1D
+//!   hydrodynamics of ch. 8 ([`theory::relax`]).
 //! - [`solve`]: small numerical tools the theory needs: forward-mode jets, an adaptive
 //!   Dormand-Prince 5(4) on `[R; N]`, Gauss-Legendre panels with a spectral running integral,
 //!   Brent's root finder.

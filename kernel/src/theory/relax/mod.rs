@@ -282,7 +282,13 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
                 ));
             }
         }
-        let need = 4 * n;
+        let (Some(need), Some(need_work)) = (n.checked_mul(4), n.checked_mul(Self::WORK_PER_CELL))
+        else {
+            return Err(RelaxError::BadChannel("too many cells"));
+        };
+        if n > u32::MAX as usize {
+            return Err(RelaxError::BadChannel("too many cells"));
+        }
         if state.len() != need {
             return Err(RelaxError::Storage {
                 which: "state",
@@ -290,7 +296,6 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
                 got: state.len(),
             });
         }
-        let need_work = Self::WORK_PER_CELL * n;
         if work.len() != need_work {
             return Err(RelaxError::Storage {
                 which: "work",
