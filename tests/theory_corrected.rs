@@ -5,7 +5,8 @@
 //!
 //! `cargo test --release -p granshear-tests --test theory_corrected -- --ignored --nocapture`
 //! prints the printed | corrected tables of docs/RESULTS.md (uniform shear, Bagnold, eps_c, the
-//! existence band at the thesis's e, the nearest steady solutions, the banding onset).
+//! existence band at the thesis's e, the nearest steady solutions, the existence bands on a scan
+//! ten times finer than the map's, the banding onset).
 
 use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients};
 use granshear_kernel::theory::stability::dispersion::{growth, spectrum};
@@ -122,17 +123,19 @@ fn corrected_dilute_critical_eps_has_its_closed_form() {
 
 #[test]
 fn corrected_steady_quadrature_agrees_with_shooting() {
-    // Inside the corrected set's existence bands (at the thesis's eps = 2.9e-4 there is no
-    // solution, next test): e_eff = 0.798 at eps = 0.09, e = 0.85 at eps = 0.01 (the centre
-    // next to close packing) and 0.04, and the dense gas nu_bar = 0.24 at e = 0.85, eps = 0.092.
-    // The quadrature of (6.17)-(6.20) against Dormand-Prince on (6.16), which uses neither the
-    // first integral nor the substitution.
+    // Inside the corrected set's existence bands (`granshear steady --existence-map`; at the
+    // thesis's eps = 2.9e-4 there is no solution, next test): e_eff = 0.798 at eps = 0.09 (band
+    // [0.0777, 0.1213]), e = 0.85 at eps = 0.0342, 1% above the lower edge 0.03387 (the centre
+    // next to close packing, nu(0) = 0.9062), and at 0.04 (band [0.0339, 0.1007]), and the
+    // dense gas nu_bar = 0.24 at e = 0.85, eps = 0.0942 (band [0.0927, 0.0956]). The quadrature
+    // of (6.17)-(6.20) against Dormand-Prince on (6.16), which uses neither the first integral
+    // nor the substitution.
     let y: Vec<f64> = (0..181).map(|k| -90.0 + k as f64).collect();
     for &(e, tau, nu_bar) in &[
         (0.798, -0.03, 0.12),
-        (0.85, -0.01, 0.12),
+        (0.85, -0.0185, 0.12),
         (0.85, -0.02, 0.12),
-        (0.85, -0.0303, 0.24),
+        (0.85, -0.0307, 0.24),
     ] {
         let c = Coefficients::new(e, CoefficientSet::Corrected).unwrap();
         let prob = Couette::new(c, 0.1, tau, H).unwrap();
@@ -163,8 +166,9 @@ fn corrected_steady_quadrature_agrees_with_shooting() {
 
 #[test]
 fn thesis_fit_has_no_corrected_solution_and_the_lower_edge_is_where_packing_fails() {
-    // At p = 0.10, tau = -0.0017 (eps = 2.9e-4) the corrected dissipation makes the cluster too
-    // narrow to hold nu_bar = 0.12 even at close packing.
+    // At p = 0.10, tau = -0.0017 (eps = 2.9e-4) the corrected set's doubled dissipation and
+    // halved collisional conductivity make the cluster too narrow to hold nu_bar = 0.12 even at
+    // close packing (the mean there is 0.085 at e_eff = 0.798, 0.102 at e = 0.85).
     for e in [e_eff(0.85, 0.2), 0.85] {
         let c = Coefficients::new(e, CoefficientSet::Corrected).unwrap();
         let prob = Couette::new(c, 0.10, -0.0017, H).unwrap();
@@ -271,8 +275,10 @@ fn corrected_banding_criterion_char_poly_against_eigenvalues() {
             "nu0 {nu0} e {e}: banding sigma/k^2 {d:.6e} (char. poly), eigen / poly - 1 = {:.1e}",
             s / (k * k) / d - 1.0
         );
-        // O(k^2) relative corrections with a large prefactor (docs/stability.md: ~400 k^2 at
-        // nu0 = 0.12): 2e-3 at k = 1e-3.
+        // O(k^2) relative corrections with a large prefactor: the expansion parameter
+        // k^2 (beta2 + m + q) / |alpha2| = k^2 (2 kappa0 + mu0 + eta0) / (2 chi0) is 76 k^2 at
+        // nu0 = 0.12, e = 0.798 (the coefficients written out by hand), and the deviation
+        // measured there is 2.3e-4 at k = 1e-3: 2e-3.
         assert!(
             rel(s / (k * k), d) < 2e-3,
             "nu0 {nu0} e {e}: eigen {} poly {d}",
@@ -425,6 +431,25 @@ fn print_tables() {
                     band.map(|b| (b.eps_min, b.eps_max, b.gap))
                 );
             }
+        }
+    }
+    // The map's scan steps by 0.0025 above 0.01 and misses bands narrower than that (the
+    // corrected dense bands near e = 0.8): the same bands on a scan ten times finer up to 0.3.
+    let fine: Vec<f64> = (0..20)
+        .map(|k| 1e-7 * 10f64.powf(5.0 * k as f64 / 20.0))
+        .chain((0..=1160).map(|k| 0.01 + 0.00025 * k as f64))
+        .chain((1..=80).map(|k| 0.3 + 0.0025 * k as f64))
+        .collect();
+    println!("existence bands on the finer scan (step 2.5e-4 in [0.01, 0.3]), nu_bar 0.12 | 0.24");
+    for set in SETS {
+        for ee in core::iter::once(e).chain((0..50).map(|k| 0.5 + 0.01 * k as f64)) {
+            let c = Coefficients::new(ee, set).unwrap();
+            let b = |nb: f64| {
+                existence_band(c, nb, H, &fine, 1e-6)
+                    .unwrap()
+                    .map(|b| (b.eps_min, b.eps_max, b.gap))
+            };
+            println!("  {set} e {ee:.3}: {:?} | {:?}", b(0.12), b(0.24));
         }
     }
     println!("banding onset (char. polynomial | pressure at fixed tau)");
