@@ -245,7 +245,7 @@ fn small_k_modes_follow_the_hand_expansion() {
         let s = spectrum(&c, 0.0, k).unwrap();
         let cs = (-sound2).sqrt() * k;
         // Relative corrections: O(k) to the O(k) sound pair, O(k^2) to the O(k^2) banding mode.
-        // The expansion parameter is k^2 (beta2 + m + q) / |alpha2| ~ 400 k^2 here (alpha2 is
+        // The expansion parameter is k^2 (beta2 + m + q) / |alpha2| = 176 k^2 here (alpha2 is
         // small: the temperature relaxes slowly), so the banding bound is 1e3 k^2 relative.
         let mut sound = [false; 2];
         let mut banding = false;

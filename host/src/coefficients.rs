@@ -10,7 +10,7 @@ pub enum CoefficientsArg {
     /// Table 5.1 and (5.50) as the thesis prints them (to redraw its figures as published).
     Printed,
     /// Derived from the 2D collision integrals: chi twice (5.50), traceless strain rate,
-    /// first-Sonine kinetic viscosity (docs/theory.md).
+    /// first-Sonine kinetic viscosity, half the collisional conductivity (docs/theory.md).
     #[default]
     Corrected,
 }

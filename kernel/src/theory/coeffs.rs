@@ -63,7 +63,7 @@ pub enum CoefficientSet {
     /// Table 5.1 and (5.50) exactly as printed, with the full strain rate of (5.46).
     Printed,
     /// Derived for 2D inelastic hard discs: chi doubled, traceless strain rate, first-Sonine
-    /// kinetic viscosity.
+    /// kinetic viscosity, collisional conductivity halved.
     #[default]
     Corrected,
 }
