@@ -32,6 +32,8 @@ pub enum Command {
     /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
     /// channel heights.
     Stability(crate::stability::StabilityArgs),
+    /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and frictional), the shear cell slab by slab, each against both coefficient sets.
+    Ladder(crate::ladder::LadderArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -48,6 +50,7 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Collide(args)) => crate::collide::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Stability(args)) => crate::stability::run(args),
+        Some(Command::Ladder(args)) => crate::ladder::run(&args).map_err(|e| format!("{e:#}")),
     }
 }
 
