@@ -165,6 +165,11 @@ pub struct ShearRow {
     pub e_fit_none: usize,
     /// a / omega(nu, theta): the shear rate per collision frequency at the DEM's theta.
     pub a_over_omega: f64,
+    /// The corrected theory's pieces at the DEM's own theta and a, DEM / theory: the mean
+    /// pressure (P_xx + P_yy)/2 over p(nu) theta (the equation of state), P_xy over
+    /// -mu theta^(1/2) a / 2 (the shear viscosity), the viscous heating -P_xy a over
+    /// chi0 theta^(3/2) (the dissipation: in a steady state heating = dissipation).
+    pub parts: [f64; 3],
     /// Seeds.
     pub seeds: usize,
 }
@@ -286,6 +291,16 @@ pub fn case<M: Model>(
         drift,
         contacts: runs.iter().map(|r| r.contacts).sum::<f64>() / k,
         a_over_omega: a / collision_frequency(nu, q[0].est.mean),
+        parts: {
+            let c = super::theory(e_theory, CoefficientSet::Corrected)?.at(nu);
+            let (theta, pyy, pxy, n1) =
+                (q[0].est.mean, q[1].est.mean, q[2].est.mean, q[3].est.mean);
+            [
+                (pyy + n1 / 2.0) / (c.p.v * theta),
+                pxy / (-c.mu.v * theta.sqrt() * a / 2.0),
+                -pxy * a / (c.chi0.v * theta * theta.sqrt()),
+            ]
+        },
         q,
         theory: [printed?, corrected?],
         e_fit: Estimate::of(&found),

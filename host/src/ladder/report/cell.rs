@@ -66,7 +66,7 @@ pub fn cell(dir: &OutputDir, ctx: &Context, result: &CellResult, seconds: f64) -
             "a/omega",
             "P_yy DEM",
             "p(nu) theta",
-            "err",
+            "err p theta",
             "P_xy DEM",
             "printed",
             "corrected",

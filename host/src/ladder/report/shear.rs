@@ -66,6 +66,9 @@ pub fn shear(
         ("e_fit_se", &|r: &ShearRow| r.e_fit.se),
         ("e_fit_none", &|r: &ShearRow| r.e_fit_none as f64),
         ("a_over_omega", &|r: &ShearRow| r.a_over_omega),
+        ("eos_dem_over_corrected", &|r: &ShearRow| r.parts[0]),
+        ("viscosity_dem_over_corrected", &|r: &ShearRow| r.parts[1]),
+        ("dissipation_dem_over_corrected", &|r: &ShearRow| r.parts[2]),
         ("s_y_over_s0", &|r: &ShearRow| r.s_ratio),
         ("theta_drift", &|r: &ShearRow| r.drift),
         ("contacts_per_disc", &|r: &ShearRow| r.contacts),
@@ -116,26 +119,29 @@ pub fn shear(
     };
     let mut md = header(ctx, rung, title, seconds, about);
     let _ = writeln!(md, "## The runs\n");
+    let mut heads = vec![
+        "nu",
+        "e",
+        "e theory",
+        "N",
+        "L",
+        "a DEM",
+        "a/omega",
+        "e_fit",
+        "S_y / S(0)",
+        "theta drift",
+        "contacts/disc",
+    ];
+    if frictional {
+        heads.push("theta_rot / theta");
+    }
     table(
         &mut md,
-        &[
-            "nu",
-            "e",
-            "e theory",
-            "N",
-            "L",
-            "a DEM",
-            "a/omega",
-            "e_fit",
-            "theta_rot / theta",
-            "S_y / S(0)",
-            "theta drift",
-            "contacts/disc",
-        ],
+        &heads,
         &rows
             .iter()
             .map(|r| {
-                vec![
+                let mut v = vec![
                     num(r.nu),
                     num(r.e),
                     num(r.e_theory),
@@ -144,10 +150,41 @@ pub fn shear(
                     pm(r.get("a").est),
                     num(r.a_over_omega),
                     e_fit(r),
-                    num(r.get("theta_rot").est.mean / r.get("theta").est.mean),
                     num(r.s_ratio),
                     pct(r.drift),
                     num(r.contacts),
+                ];
+                if frictional {
+                    v.push(num(r.get("theta_rot").est.mean / r.get("theta").est.mean));
+                }
+                v
+            })
+            .collect::<Vec<_>>(),
+    );
+    let _ = writeln!(
+        md,
+        "## The corrected theory's pieces at the DEM's own theta and a (DEM / theory)\n\nEquation of state: (P_xx + P_yy)/2 against p(nu) theta; shear viscosity: P_xy against -mu theta^(1/2) a / 2; dissipation: the viscous heating -P_xy a (equal to the DEM's dissipation in the steady state) against chi0 theta^(3/2).\n"
+    );
+    table(
+        &mut md,
+        &[
+            "nu",
+            "e",
+            "a/omega",
+            "equation of state",
+            "shear viscosity",
+            "dissipation",
+        ],
+        &rows
+            .iter()
+            .map(|r| {
+                vec![
+                    num(r.nu),
+                    num(r.e),
+                    num(r.a_over_omega),
+                    num(r.parts[0]),
+                    num(r.parts[1]),
+                    num(r.parts[2]),
                 ]
             })
             .collect::<Vec<_>>(),
