@@ -38,6 +38,9 @@ pub enum Command {
     /// The steady shear cell predicted by the theory with Johnson-Jackson walls (nothing
     /// fitted), from a DEM run's parameters, against that run's steady state.
     Walled(crate::walled::WalledArgs),
+    /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and
+    /// frictional), the shear cell slab by slab, each against both coefficient sets.
+    Ladder(crate::ladder::LadderArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -56,6 +59,7 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Stability(args)) => crate::stability::run(args),
         Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Walled(args)) => crate::walled::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Ladder(args)) => crate::ladder::run(&args).map_err(|e| format!("{e:#}")),
     }
 }
 
