@@ -76,10 +76,12 @@ fn homogeneous_shear_against_the_uniform_shear_theory() {
     let p = Scene::<f64>::thesis().contact;
     let e = NormalContact::new(p.k_n, p.eta_n, 0.5).unwrap().e;
     let c = Coefficients::new(e, CoefficientSet::Printed).unwrap();
-    println!("bare e = {e:.6}; theory units (stress / rho_p)");
+    let cc = Coefficients::new(e, CoefficientSet::Corrected).unwrap();
+    println!("bare e = {e:.6}; theory units (stress / rho_p); printed set, then the corrected one");
     println!("| nu | a (DEM) | theta DEM | theta theory | P_yy DEM | P_yy theory | P_xy DEM | P_xy theory (at theta DEM) | heating / chi(theta DEM) | P_xx / P_yy DEM |");
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let mut ratios = Vec::new();
+    let mut corrected = Vec::new();
     for (l, n) in [(40.0, 102), (40.0, 204), (30.0, 229)] {
         let m = shear(l, n, 400_000, 600, 1_000);
         let t = UniformShear::from_shear_rate(&c, m.nu, m.a);
@@ -87,6 +89,17 @@ fn homogeneous_shear_against_the_uniform_shear_theory() {
         let tau_at = -mu * m.theta.sqrt() * m.a / 2.0;
         let ratio = -m.p_xy * m.a / c.chi(m.nu, m.theta, 0.0);
         ratios.push((m.p_xy / tau_at, ratio));
+        let tc = UniformShear::from_shear_rate(&cc, m.nu, m.a);
+        let tau_c = -cc.at(m.nu).mu.v * m.theta.sqrt() * m.a / 2.0;
+        let ratio_c = -m.p_xy * m.a / cc.chi(m.nu, m.theta, 0.0);
+        corrected.push((m.p_xy / tau_c, ratio_c, m.theta / tc.theta));
+        println!(
+            "corrected: theta theory {:.4e} (DEM / theory {:.3}), P_xy theory at theta DEM {:+.4e}, heating / chi {:.3}",
+            tc.theta,
+            m.theta / tc.theta,
+            tau_c,
+            ratio_c
+        );
         println!(
             "| {:.3} | {:.5} | {:.4e} | {:.4e} | {:.4e} | {:.4e} | {:+.4e} | {:+.4e} | {:.3} | {:.3} |",
             m.nu,
@@ -115,6 +128,21 @@ fn homogeneous_shear_against_the_uniform_shear_theory() {
         assert!(
             (heat / 2.0 - 1.0).abs() < 0.2,
             "heating / chi(5.50) = {heat}"
+        );
+    }
+    for (visc, heat, theta) in corrected {
+        // The corrected set (chi twice (5.50), first-Sonine viscosity): the same budgets, now
+        // around 1. Its viscosity is 2/(1+e) = 1.06 times the printed one in the dilute limit.
+        assert!(
+            (visc - 1.0).abs() < 0.25,
+            "corrected P_xy / theory = {visc}"
+        );
+        assert!((heat - 1.0).abs() < 0.2, "heating / corrected chi = {heat}");
+        // theta from the energy balance at the measured shear rate: theta ~ tau a / chi, so
+        // the two 20-25% budgets above bound it to within 40%.
+        assert!(
+            (theta - 1.0).abs() < 0.4,
+            "theta DEM / corrected theory = {theta}"
         );
     }
 }
