@@ -249,6 +249,7 @@ pub struct Relax<'a, R, M> {
     t: R,
     state: &'a mut [R],
     work: &'a mut [R],
+    forcing: Option<&'a [R]>,
     model: PhantomData<M>,
 }
 
@@ -311,6 +312,7 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
             t: R::ZERO,
             state,
             work,
+            forcing: None,
             model: PhantomData,
         })
     }
@@ -324,6 +326,23 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
             self.state[2 * n + k] = nu * uy;
             self.state[3 * n + k] = nu * theta * R::HALF;
         }
+    }
+
+    /// A time-independent source added to every rate evaluation: `forcing` has the state's
+    /// layout (4N values, the rates of nu, nu u_x, nu u_y, nu theta / 2 per cell), for
+    /// manufactured solutions or external body forces and heating; `None` removes it.
+    pub fn set_forcing(&mut self, forcing: Option<&'a [R]>) -> Result<(), RelaxError<R>> {
+        if let Some(f) = forcing {
+            if f.len() != self.state.len() {
+                return Err(RelaxError::Storage {
+                    which: "forcing",
+                    need: self.state.len(),
+                    got: f.len(),
+                });
+            }
+        }
+        self.forcing = forcing;
+        Ok(())
     }
 
     /// Checks the state (call after setting it): the error names the first bad cell.

@@ -209,6 +209,7 @@ pub(super) fn rates<R: Real, M: Model>(
     h: R,
     state: &[R],
     rate: &mut [R],
+    forcing: Option<&[R]>,
 ) {
     let n = ch.cells;
     let p = |k: usize| primitive(state, n, k);
@@ -236,6 +237,11 @@ pub(super) fn rates<R: Real, M: Model>(
         rate[2 * n + k] = ry;
         rate[3 * n + k] = -(upper.e - lower.e) / h + (upper.work + lower.work) * R::HALF - chi;
         lower = upper;
+    }
+    if let Some(f) = forcing {
+        for (r, s) in rate.iter_mut().zip(f) {
+            *r += *s;
+        }
     }
 }
 

@@ -119,13 +119,13 @@ fn rk4<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R) {
     let ks = &mut rest[..m];
     let y = &mut *r.state;
     let half = dt * R::HALF;
-    rates::<R, M>(&r.channel, &r.coeffs, r.h, y, ks);
+    rates::<R, M>(&r.channel, &r.coeffs, r.h, y, ks, r.forcing);
     for i in 0..m {
         acc[i] = ks[i];
         ys[i] = y[i] + half * ks[i];
     }
     for (w, last) in [(half, false), (dt, false), (R::ZERO, true)] {
-        rates::<R, M>(&r.channel, &r.coeffs, r.h, ys, ks);
+        rates::<R, M>(&r.channel, &r.coeffs, r.h, ys, ks, r.forcing);
         let weight = if last { R::ONE } else { R::TWO };
         for i in 0..m {
             acc[i] += weight * ks[i];
@@ -165,7 +165,7 @@ fn rkc<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R, s: u32) {
             b2 = b_of(t1, t2);
         }
     });
-    rates::<R, M>(&r.channel, &r.coeffs, r.h, y0, f0);
+    rates::<R, M>(&r.channel, &r.coeffs, r.h, y0, f0, r.forcing);
     // Y_0 into yb (Y_{j-2}), Y_1 = Y_0 + b_1 w1 dt F(Y_0) into ya (Y_{j-1}).
     let mu1 = b2 * w1;
     for i in 0..m {
@@ -175,7 +175,7 @@ fn rkc<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R, s: u32) {
     let mut b = [b2, b2, b2]; // b_{j-2}, b_{j-1}, b_j after stage j
     let mut a_prev = R::ONE - b2 * w0; // a_1 = 1 - b_1 T_1(w0)
     let (mut cur, mut old) = (ya, yb);
-    let (ch, co, h) = (r.channel, r.coeffs, r.h);
+    let (ch, co, h, forcing) = (r.channel, r.coeffs, r.h, r.forcing);
     chebyshev(s, w0, |j, t, t1, t2| {
         if j < 2 {
             return;
@@ -187,7 +187,7 @@ fn rkc<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R, s: u32) {
         let nuj = -bj / bjm2;
         let mtj = R::TWO * bj * w1 / bjm1;
         let gtj = -a_prev * mtj;
-        rates::<R, M>(&ch, &co, h, cur, ft);
+        rates::<R, M>(&ch, &co, h, cur, ft, forcing);
         // Y_j overwrites Y_{j-2} element by element.
         for i in 0..m {
             old[i] = (R::ONE - muj - nuj) * y0[i]
