@@ -125,3 +125,54 @@ fn e_eff_and_chi_identities() {
         ));
     }
 }
+
+#[test]
+fn torquato_radial_distribution_is_hendersons_below_freezing_and_diverges_at_rcp() {
+    use granshear_kernel::theory::coeffs::{Radial, TORQUATO_FREEZING, TORQUATO_RCP};
+    for set in [CoefficientSet::Printed, CoefficientSet::Corrected] {
+        let h = Coefficients::new(0.8, set).unwrap();
+        let t = h.with_radial(Radial::Torquato);
+        // The same branch below the freezing point: identical to the bit.
+        for &nu in &[0.0, 0.1, 0.4, TORQUATO_FREEZING] {
+            assert_eq!(h.at(nu), t.at(nu));
+            assert_eq!(h.values(nu), t.values(nu));
+        }
+        // Continuous at the freezing point (the dense branch at its start equals Henderson's
+        // value there, to rounding).
+        let nf = TORQUATO_FREEZING;
+        let above = t.g(nf + 1e-12).v;
+        assert!(close(above, h.g(nf).v, 1e-10));
+        // A simple pole at random close packing: g (nu_c - nu) is constant on the dense branch.
+        let k = |nu: f64| t.g(nu).v * (TORQUATO_RCP - nu);
+        assert!(close(k(0.7), k(0.8199), 1e-12));
+        assert_eq!(t.max_density(), TORQUATO_RCP);
+        // Jets on the dense branch against 8th-order differences of the values (tolerance as
+        // in the Henderson tests; the pole is 0.04 away at 0.78, h = 1e-3 keeps 8 h < 0.04).
+        for &nu in &[0.72, 0.78] {
+            let j = t.at(nu);
+            let check = |name: &str,
+                         jet: granshear_kernel::solve::jet::Jet<f64>,
+                         f: &dyn Fn(f64) -> f64| {
+                let (d1, d2) = fd(f, nu, 1e-3);
+                assert!(close(jet.d, d1, 1e-7), "{name}' at {nu}: {} vs {d1}", jet.d);
+                assert!(
+                    close(jet.dd, d2, 1e-5),
+                    "{name}'' at {nu}: {} vs {d2}",
+                    jet.dd
+                );
+            };
+            check("g", j.g, &|x| t.g(x).v);
+            check("p", j.p, &|x| t.p(x).v);
+            check("mu", j.mu, &|x| t.mu(x).v);
+            check("kappa", j.kappa, &|x| t.kappa(x).v);
+            check("lambda", j.lambda, &|x| t.lambda(x).v);
+            check("chi0", j.chi0, &|x| t.chi0(x).v);
+            // values() agrees with the jets on this branch too.
+            let v = t.values(nu);
+            assert!(
+                close(v.g, j.g.v, 1e-14) && close(v.p, j.p.v, 1e-14) && close(v.dp, j.p.d, 1e-13)
+            );
+            assert!(close(v.lambda, j.lambda.v, 1e-13) && close(v.kappa, j.kappa.v, 1e-14));
+        }
+    }
+}

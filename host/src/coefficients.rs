@@ -1,8 +1,9 @@
 //! The `--coefficients printed|corrected` option shared by every command that uses the kinetic
-//! theory (kernel `theory::coeffs::CoefficientSet`; docs/theory.md).
+//! theory (kernel `theory::coeffs::CoefficientSet`; docs/theory.md), and `--radial` for the
+//! commands that reach the dense limit.
 
 use clap::ValueEnum;
-use granshear_kernel::theory::coeffs::CoefficientSet;
+use granshear_kernel::theory::coeffs::{CoefficientSet, Radial};
 
 /// Which transport coefficients the theory uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -20,6 +21,25 @@ impl From<CoefficientsArg> for CoefficientSet {
         match a {
             CoefficientsArg::Printed => CoefficientSet::Printed,
             CoefficientsArg::Corrected => CoefficientSet::Corrected,
+        }
+    }
+}
+
+/// Which radial distribution at contact the theory uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum RadialArg {
+    /// Henderson's (5.13), the thesis's: finite at close packing.
+    #[default]
+    Henderson,
+    /// Torquato's 2D form: Henderson's up to nu = 0.69, diverging at random close packing 0.82.
+    Torquato,
+}
+
+impl From<RadialArg> for Radial {
+    fn from(a: RadialArg) -> Self {
+        match a {
+            RadialArg::Henderson => Radial::Henderson,
+            RadialArg::Torquato => Radial::Torquato,
         }
     }
 }

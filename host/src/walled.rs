@@ -3,7 +3,7 @@
 //! that run's steady state with error bars; with the thesis's phi, Phi and, with --fit-walls,
 //! the phi, Phi that fit the DEM best.
 
-use crate::coefficients::CoefficientsArg;
+use crate::coefficients::{CoefficientsArg, RadialArg};
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::{read_columns, write_commented};
@@ -11,7 +11,7 @@ use crate::plot_stress::RHO_P;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use granshear_kernel::dem::Boundary;
-use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients};
+use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients, Radial};
 use granshear_kernel::theory::walled::{WalledCouette, WalledSolution};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -32,6 +32,10 @@ pub struct WalledArgs {
     /// Transport coefficients.
     #[arg(long, value_enum, default_value_t = CoefficientsArg::Corrected)]
     pub coefficients: CoefficientsArg,
+    /// Radial distribution at contact: Henderson's (5.13) or Torquato's, which diverges at
+    /// random close packing (0.82).
+    #[arg(long, value_enum, default_value_t = RadialArg::Henderson)]
+    pub radial: RadialArg,
     /// Specularity phi (8.4).
     #[arg(long, default_value_t = 0.20)]
     pub phi: f64,
@@ -250,7 +254,10 @@ pub fn run(a: &WalledArgs) -> Result<()> {
         crate::scene::ModelKind::Smooth => (e_pair, format!("bare e = {e_pair:.4} (no rotation)")),
     };
     let set = CoefficientSet::from(a.coefficients);
-    let c = Coefficients::new(e, set).map_err(|err| anyhow::anyhow!("{e_text}: {err}"))?;
+    let radial = Radial::from(a.radial);
+    let c = Coefficients::new(e, set)
+        .map_err(|err| anyhow::anyhow!("{e_text}: {err}"))?
+        .with_radial(radial);
     let (height, nu_bar) = (scene.scene.height, scene.area_fraction());
     let dem = read_dem(&a.run, a.t_min, a.block)?;
     let out = OutputDir::create(&a.out, a.force)?;
@@ -345,10 +352,11 @@ pub fn run(a: &WalledArgs) -> Result<()> {
     let mut summary = String::new();
     let _ = writeln!(
         summary,
-        "granshear walled: {set} coefficients, {e_text}; height {height}, nu_bar {nu_bar:.4} (from {})\n\
+        "granshear walled: {set} coefficients, g {}, {e_text}; height {height}, nu_bar {nu_bar:.4} (from {})\n\
          DEM steady window t in [{:.1}, {:.1}], {} blocks of {}; theory units (DEM stress / (4/pi))\n\
          DEM bulk (|y| < Delta/2 - 5): p = {p_dem:.4e} +- {p_se:.1e}, tau = {tau_dem:.4e} +- {tau_se:.1e}; \
          outermost slabs: u_x = {:.4} / {:.4}, theta = {:.4e} / {:.4e}",
+        radial.name(),
         a.run.display(),
         dem.window.0,
         dem.window.1,

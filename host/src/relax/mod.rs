@@ -5,13 +5,13 @@
 mod compare;
 mod initial;
 
-use crate::coefficients::CoefficientsArg;
+use crate::coefficients::{CoefficientsArg, RadialArg};
 use crate::output::dir::OutputDir;
 use crate::output::spacetime;
 use crate::output::table::write_commented;
 use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
-use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients};
+use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients, Radial};
 use granshear_kernel::theory::relax::{Channel, Full, Integrator, Model, Relax, Simplified, Walls};
 use indicatif::{ProgressBar, ProgressStyle};
 use initial::Initial;
@@ -50,6 +50,10 @@ pub struct RelaxArgs {
     /// Transport coefficients.
     #[arg(long, value_enum, default_value_t = CoefficientsArg::Corrected)]
     pub coefficients: CoefficientsArg,
+    /// Radial distribution at contact: Henderson's (5.13) or Torquato's, which diverges at
+    /// random close packing (0.82).
+    #[arg(long, value_enum, default_value_t = RadialArg::Henderson)]
+    pub radial: RadialArg,
     /// Walls: Johnson-Jackson (8.4)-(8.7) or no slip with no heat flux.
     #[arg(long, value_enum, default_value_t = WallsArg::JohnsonJackson)]
     pub walls: WallsArg,
@@ -145,8 +149,10 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
     check_args(a)?;
     let e = a.e.unwrap_or_else(|| e_eff(a.e_bare, a.mu_friction));
     let set = CoefficientSet::from(a.coefficients);
-    let coeffs =
-        Coefficients::new(e, set).map_err(|err| anyhow::anyhow!("restitution e = {e}: {err}"))?;
+    let radial = Radial::from(a.radial);
+    let coeffs = Coefficients::new(e, set)
+        .map_err(|err| anyhow::anyhow!("restitution e = {e}: {err}"))?
+        .with_radial(radial);
     let dem = match &a.from {
         Some(run) => Some(initial::read_dem(run)?),
         None => None,
@@ -198,11 +204,12 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
         walls,
     };
     let label = format!(
-        "{} model, {set} coefficients, e = {e:.4}, {}, {} cells, {:?}",
+        "{} model, {set} coefficients, g {}, e = {e:.4}, {}, {} cells, {:?}",
         match a.model {
             ModelArg::Full => Full::NAME,
             ModelArg::Simplified => Simplified::NAME,
         },
+        radial.name(),
         match a.walls {
             WallsArg::JohnsonJackson =>
                 format!("Johnson-Jackson walls phi = {}, Phi = {}", a.phi, a.big_phi),

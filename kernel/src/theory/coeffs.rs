@@ -84,6 +84,44 @@ impl fmt::Display for CoefficientSet {
     }
 }
 
+/// The radial distribution at contact g(nu).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Radial {
+    /// Henderson's (5.13), `g = (16 - 7 nu) / (16 (1 - nu)^2)`: the thesis's; its pole is at
+    /// nu = 1, so p(nu) stays finite at close packing.
+    #[default]
+    Henderson,
+    /// Torquato's 2D form (Phys. Rev. E 51, 3170 (1995)): Henderson's up to the freezing point
+    /// nu_f = 0.69, then `g(nu_f) (nu_c - nu_f) / (nu_c - nu)`, diverging at random close
+    /// packing nu_c = 0.82 ([`TORQUATO_RCP`]).
+    Torquato,
+}
+
+/// Freezing area fraction of Torquato's 2D radial distribution.
+pub const TORQUATO_FREEZING: f64 = 0.69;
+
+/// Random close packing of discs, where Torquato's g diverges.
+pub const TORQUATO_RCP: f64 = 0.82;
+
+impl Radial {
+    /// `"henderson"` or `"torquato"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Radial::Henderson => "henderson",
+            Radial::Torquato => "torquato",
+        }
+    }
+
+    /// The largest area fraction the distribution allows: hexagonal close packing for
+    /// Henderson's, random close packing (its pole) for Torquato's.
+    pub fn max_density(self) -> f64 {
+        match self {
+            Radial::Henderson => CLOSE_PACKING,
+            Radial::Torquato => TORQUATO_RCP,
+        }
+    }
+}
+
 /// Why a set of kinetic-theory parameters was rejected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -146,6 +184,32 @@ pub fn radial<R: Real>(nu: R) -> Jet<R> {
         d: (R::from_f64(25.0) - R::from_f64(7.0) * nu) / (den * w),
         dd: (R::from_f64(68.0) - R::from_f64(14.0) * nu) / (den * w2),
     }
+}
+
+/// Torquato's 2D g(nu) ([`Radial::Torquato`]) as a jet, with its third derivative (for the
+/// second derivative of lambda). Below the freezing point it is Henderson's (5.13), whose
+/// g''' = (258 - 42 nu) / (16 (1 - nu)^5).
+#[inline]
+fn torquato<R: Real>(nu: R) -> (Jet<R>, R) {
+    let f = R::from_f64;
+    let nf = f(TORQUATO_FREEZING);
+    if nu <= nf {
+        let w = R::ONE - nu;
+        let w5 = w * w * w * w * w;
+        return (radial(nu), (f(258.0) - f(42.0) * nu) / (f(16.0) * w5));
+    }
+    let wf = R::ONE - nf;
+    let a = (f(16.0) - f(7.0) * nf) / (f(16.0) * wf * wf) * (f(TORQUATO_RCP) - nf);
+    let w = f(TORQUATO_RCP) - nu;
+    let w2 = w * w;
+    (
+        Jet {
+            v: a / w,
+            d: a / w2,
+            dd: R::TWO * a / (w2 * w),
+        },
+        f(6.0) * a / (w2 * w2),
+    )
 }
 
 /// `(1/nu) d(nu^2 g)/dnu = (32 - 21 nu + 7 nu^2) / (16 (1 - nu)^3)` (closed form, regular at
@@ -217,6 +281,7 @@ pub struct Coefficients<R> {
     mu_c: [R; 3],
     kappa_c: [R; 3],
     lambda_c: R,
+    radial: Radial,
 }
 
 impl<R: Real> Coefficients<R> {
@@ -267,7 +332,55 @@ impl<R: Real> Coefficients<R> {
                     * one_e,
             ],
             lambda_c: -sqrt_pi_2 * f(3.0) * e * (R::ONE - e) / (f(16.0) * s19),
+            radial: Radial::Henderson,
         })
+    }
+
+    /// The same coefficients with the radial distribution `radial` (Henderson's (5.13) unless
+    /// set).
+    pub fn with_radial(mut self, radial: Radial) -> Self {
+        self.radial = radial;
+        self
+    }
+
+    /// The radial distribution in use.
+    #[inline]
+    pub fn radial(&self) -> Radial {
+        self.radial
+    }
+
+    /// The largest area fraction the radial distribution allows ([`Radial::max_density`]).
+    #[inline]
+    pub fn max_density(&self) -> R {
+        R::from_f64(self.radial.max_density())
+    }
+
+    /// g(nu) as a jet for the distribution in use.
+    #[inline]
+    fn g_jet(&self, nu: R) -> Jet<R> {
+        match self.radial {
+            Radial::Henderson => radial(nu),
+            Radial::Torquato => torquato(nu).0,
+        }
+    }
+
+    /// (1/nu) d(nu^2 g)/dnu = 2 g + nu g' as a jet in nu (regular at nu = 0).
+    #[inline]
+    fn slope_jet(&self, x: Jet<R>) -> Jet<R> {
+        let dense = x.v > R::from_f64(TORQUATO_FREEZING);
+        match self.radial {
+            Radial::Torquato if dense => {
+                let (g, g3) = torquato(x.v);
+                let nu = x.v;
+                Jet {
+                    v: R::TWO * g.v + nu * g.d,
+                    d: R::from_f64(3.0) * g.d + nu * g.dd,
+                    dd: R::from_f64(4.0) * g.dd + nu * g3,
+                }
+            }
+            // Henderson's, and Torquato's below freezing (the same function): the closed form.
+            _ => nu2g_slope_over_nu(x),
+        }
     }
 
     /// The coefficients with rotation folded into the normal restitution:
@@ -305,24 +418,25 @@ impl<R: Real> Coefficients<R> {
         self.e
     }
 
-    /// Radial distribution g(nu) = (16 - 7 nu)/(16 (1 - nu)^2) (5.13).
+    /// Radial distribution g(nu): Henderson's (16 - 7 nu)/(16 (1 - nu)^2) (5.13) unless
+    /// [`Coefficients::with_radial`] chose another.
     #[inline]
     pub fn g(&self, nu: R) -> Jet<R> {
-        radial(nu)
+        self.g_jet(nu)
     }
 
     /// p(nu) = nu [1 + (1 + e) nu g] / 2 (table 5.1); P_yy = p(nu) theta.
     #[inline]
     pub fn p(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
-        self.p_with(x, x * x * radial(nu))
+        self.p_with(x, x * x * self.g_jet(nu))
     }
 
     /// eta(nu) = (1 + e) nu^2 g / sqrt(2 pi) (table 5.1).
     #[inline]
     pub fn eta(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
-        (x * x * radial(nu)).scale(self.eta_c)
+        (x * x * self.g_jet(nu)).scale(self.eta_c)
     }
 
     /// mu(nu) = M [1/g + (1+e)(3e+1) nu/4 + (1+e)^2 (3e-1) nu^2 g / 8] + (1+e) nu^2 g / sqrt(2 pi)
@@ -331,7 +445,7 @@ impl<R: Real> Coefficients<R> {
     #[inline]
     pub fn mu(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
-        let g = radial(nu);
+        let g = self.g_jet(nu);
         self.poly3(&self.mu_c, x, g, x * x * g)
     }
 
@@ -341,7 +455,7 @@ impl<R: Real> Coefficients<R> {
     #[inline]
     pub fn kappa(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
-        let g = radial(nu);
+        let g = self.g_jet(nu);
         self.poly3(&self.kappa_c, x, g, x * x * g)
     }
 
@@ -350,14 +464,14 @@ impl<R: Real> Coefficients<R> {
     #[inline]
     pub fn lambda(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
-        self.lambda_with(x, radial(nu))
+        self.lambda_with(x, self.g_jet(nu))
     }
 
     /// All six functions at `nu`.
     #[inline]
     pub fn at(&self, nu: R) -> Transport<R> {
         let x = Jet::var(nu);
-        let g = radial(nu);
+        let g = self.g_jet(nu);
         let nu2g = x * x * g;
         Transport {
             g,
@@ -379,11 +493,20 @@ impl<R: Real> Coefficients<R> {
         let w = R::ONE - nu;
         let w2 = w * w;
         let c16 = f(16.0);
-        let g = (c16 - f(7.0) * nu) / (c16 * w2);
+        // g and (1/nu) d(nu^2 g)/dnu: closed forms for Henderson's, the jet otherwise.
+        let dense = nu > f(TORQUATO_FREEZING);
+        let (g, hq) = match self.radial {
+            Radial::Torquato if dense => {
+                let g = torquato(nu).0;
+                (g.v, R::TWO * g.v + nu * g.d)
+            }
+            _ => (
+                (c16 - f(7.0) * nu) / (c16 * w2),
+                (f(32.0) - f(21.0) * nu + f(7.0) * nu * nu) / (c16 * w2 * w),
+            ),
+        };
         let gi = R::ONE / g;
         let nu2g = nu * nu * g;
-        // (1/nu) d(nu^2 g)/dnu
-        let hq = (f(32.0) - f(21.0) * nu + f(7.0) * nu * nu) / (c16 * w2 * w);
         Values {
             g,
             p: (nu + self.one_e * nu2g) * R::HALF,
@@ -403,7 +526,7 @@ impl<R: Real> Coefficients<R> {
     #[inline]
     pub fn chi0(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
-        (x * x * radial(nu)).scale(self.chi0_c)
+        (x * x * self.g_jet(nu)).scale(self.chi0_c)
     }
 
     /// chi1(nu), the coefficient of -theta div u in chi: `(3/8)(1 - e^2) nu^2 g` as printed
@@ -411,7 +534,7 @@ impl<R: Real> Coefficients<R> {
     #[inline]
     pub fn chi1(&self, nu: R) -> Jet<R> {
         let x = Jet::var(nu);
-        (x * x * radial(nu)).scale(self.chi1_c)
+        (x * x * self.g_jet(nu)).scale(self.chi1_c)
     }
 
     /// Collisional dissipation `chi = chi0(nu) theta^(3/2) - chi1(nu) theta div u` (5.50; printed:
@@ -419,7 +542,7 @@ impl<R: Real> Coefficients<R> {
     /// corrected: twice that).
     #[inline]
     pub fn chi(&self, nu: R, theta: R, div_u: R) -> R {
-        let nu2g = nu * nu * radial(nu).v;
+        let nu2g = nu * nu * self.g_jet(nu).v;
         nu2g * theta * (self.chi0_c * theta.sqrt() - self.chi1_c * div_u)
     }
 
@@ -437,7 +560,7 @@ impl<R: Real> Coefficients<R> {
     fn lambda_with(&self, x: Jet<R>, g: Jet<R>) -> Jet<R> {
         let f = R::from_f64;
         let bracket = g.recip().scale(f(4.0)) + x.scale(f(3.0) * self.one_e);
-        (bracket * nu2g_slope_over_nu(x)).scale(self.lambda_c)
+        (bracket * self.slope_jet(x)).scale(self.lambda_c)
     }
 }
 

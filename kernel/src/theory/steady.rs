@@ -59,7 +59,7 @@ use crate::solve::quad::{GaussPanel, Legendre, M};
 use crate::solve::root::{brent, RootError};
 #[cfg(test)]
 use crate::theory::coeffs::CoefficientSet;
-use crate::theory::coeffs::{CoeffError, Coefficients, CLOSE_PACKING};
+use crate::theory::coeffs::{CoeffError, Coefficients, Radial, CLOSE_PACKING};
 use crate::Real;
 use core::fmt;
 
@@ -420,7 +420,7 @@ impl<R: Real> Couette<R> {
     }
 
     fn check_centre(&self, nu0: R) -> Result<(), SteadyError<R>> {
-        if !(nu0.is_finite() && nu0 > R::ZERO && nu0 <= R::from_f64(CLOSE_PACKING)) {
+        if !(nu0.is_finite() && nu0 > R::ZERO && nu0 <= self.c.max_density()) {
             return Err(SteadyError::Coefficients(CoeffError::DensityOutOfRange));
         }
         if self.c.e() >= R::ONE {
@@ -667,13 +667,18 @@ impl<R: Real> Couette<R> {
         method: Method,
         tol: R,
     ) -> Result<SteadySolution<R>, SteadyError<R>> {
-        if !(nu_bar.is_finite() && nu_bar > R::ZERO && nu_bar < R::from_f64(CLOSE_PACKING)) {
+        if !(nu_bar.is_finite() && nu_bar > R::ZERO && nu_bar < self.c.max_density()) {
             return Err(SteadyError::InvalidMeanDensity);
         }
         if self.c.e() >= R::ONE {
             return Err(SteadyError::ElasticLimit);
         }
-        let cp = R::from_f64(CLOSE_PACKING);
+        // The densest admissible centre: close packing, or just below the pole of a radial
+        // distribution that diverges there.
+        let cp = match self.c.radial() {
+            Radial::Henderson => R::from_f64(CLOSE_PACKING),
+            Radial::Torquato => self.c.max_density() * (R::ONE - R::from_f64(1e-9)),
+        };
         let mut evaluations = 0u32;
         let mut iterations = 0u32;
         let mut mean_of = |nu0: R| -> Result<R, SteadyError<R>> {

@@ -31,7 +31,7 @@
 //! checks.
 
 use crate::solve::ode::{Dopri5, OdeOptions};
-use crate::theory::coeffs::{Coefficients, CLOSE_PACKING};
+use crate::theory::coeffs::Coefficients;
 use crate::Real;
 use core::fmt;
 use nalgebra::{Matrix3, Vector3};
@@ -129,7 +129,7 @@ impl<R: Real> WalledCouette<R> {
         let opts = OdeOptions::new(R::from_f64(1e-12), R::from_f64(1e-14));
         let mut ode =
             Dopri5::new(R::ZERO, [nu0, R::ZERO, R::ZERO, R::ZERO], opts).map_err(|_| bad)?;
-        let packing = R::from_f64(CLOSE_PACKING);
+        let packing = self.coeffs.max_density();
         let mut f = |_y: R, s: &[R; 4]| {
             if s[0] > R::ZERO && s[0] < packing {
                 self.rhs(p, tau, s)
@@ -177,7 +177,7 @@ impl<R: Real> WalledCouette<R> {
                 "height and wall speed positive, phi >= 0 and Phi > 0",
             ));
         }
-        if !(pos(nu_bar) && nu_bar < R::from_f64(CLOSE_PACKING)) {
+        if !(pos(nu_bar) && nu_bar < self.coeffs.max_density()) {
             return Err(WalledError::BadInput(
                 "nu_bar must lie in (0, close packing)",
             ));

@@ -81,7 +81,7 @@ mod step;
 
 pub use step::Integrator;
 
-use crate::theory::coeffs::{Coefficients, CLOSE_PACKING};
+use crate::theory::coeffs::Coefficients;
 use crate::Real;
 use core::fmt;
 use core::marker::PhantomData;
@@ -218,7 +218,7 @@ impl<R: Real> fmt::Display for RelaxError<R> {
             RelaxError::NonPhysical { t, y, field, value } => write!(
                 f,
                 "{} = {:e} at y = {:.3} and t = {:.6}: outside its physical range \
-                 (nu in (0, 0.9069), theta > 0, finite)",
+                 (0 < nu < the radial distribution's packing limit, theta > 0, finite)",
                 field.name(),
                 value.to_f64(),
                 y.to_f64(),
@@ -353,6 +353,7 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
             self.h,
             self.channel.height,
             self.t,
+            self.coeffs.max_density(),
         )
     }
 
@@ -438,12 +439,8 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
             self.h,
             self.channel.height,
             self.t,
+            self.coeffs.max_density(),
         )?;
         Ok(evals)
     }
-}
-
-/// The largest area fraction a cell may reach: close packing.
-fn close_packing<R: Real>() -> R {
-    R::from_f64(CLOSE_PACKING)
 }

@@ -1,7 +1,7 @@
 //! The right-hand side of the 1D equations: face fluxes, wall faces, cell rates (module doc of
 //! [`super`]).
 
-use super::{close_packing, Channel, Field, Model, RelaxError, Walls};
+use super::{Channel, Field, Model, RelaxError, Walls};
 use crate::theory::coeffs::Coefficients;
 use crate::Real;
 
@@ -19,19 +19,20 @@ pub(super) fn primitive<R: Real>(state: &[R], n: usize, k: usize) -> [R; 4] {
     ]
 }
 
-/// The first cell whose nu is outside (0, close packing), theta <= 0, or a field not finite.
+/// The first cell whose nu is outside (0, `packing`), theta <= 0, or a field not finite.
 pub(super) fn check_state<R: Real>(
     state: &[R],
     n: usize,
     h: R,
     height: R,
     t: R,
+    packing: R,
 ) -> Result<(), RelaxError<R>> {
     for k in 0..n {
         let [nu, ux, uy, th] = primitive(state, n, k);
         let y = -height * R::HALF + (R::from_u32(k as u32) + R::HALF) * h;
         let bad = |field, value| Err(RelaxError::NonPhysical { t, y, field, value });
-        if !(nu.is_finite() && nu > R::ZERO && nu < close_packing()) {
+        if !(nu.is_finite() && nu > R::ZERO && nu < packing) {
             return bad(Field::Nu, nu);
         }
         if !ux.is_finite() {
@@ -128,7 +129,7 @@ fn wall<R: Real, M: Model>(
     // nu at the wall: linear extrapolation (8.14), limited to [nu_1/2, 2 nu_1].
     let nu_w = (inner[0] + (inner[0] - next[0]) * R::HALF)
         .max(inner[0] * R::HALF)
-        .min((inner[0] * R::TWO).min(close_packing::<R>() * R::from_f64(0.999)));
+        .min((inner[0] * R::TWO).min(c.max_density() * R::from_f64(0.999)));
     let t = c.values(nu_w);
     let u_wall = sign * ch.wall_speed;
     // Gradients point in +y: (wall - inner) / (h/2) at the top, (inner - wall) / (h/2) at the
