@@ -3,6 +3,7 @@
 //! - [`coeffs`]: the Jenkins-Richman transport functions g, p, eta, mu, kappa, lambda of table 5.1
 //!   with exact nu-derivatives, e_eff (5.35) and the dissipation chi (5.50), as printed or as
 //!   derived from the collision integrals ([`coeffs::CoefficientSet`]).
+//! - [`radial`]: the radial distribution at contact, Henderson's (5.13) or Torquato's.
 //! - [`uniform`]: uniform simple shear (7.1) and the Bagnold relation (9.10)-(9.11), corrected.
 //! - [`steady`]: steady plane Couette flow (ch. 6): the ODE (6.16) with derived F and G, solved
 //!   by the quadrature (6.17)-(6.20) and by shooting, the mean constraint (6.21), existence.
@@ -16,6 +17,7 @@
 
 pub mod coeffs;
 pub mod fit;
+pub mod radial;
 pub mod relax;
 pub mod stability;
 pub mod steady;
