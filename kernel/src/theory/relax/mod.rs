@@ -56,8 +56,9 @@
 //! theta_w = (2 kappa_w theta_1 / h + c u_sl^2) / (2 kappa_w / h - lambda_w nu'_w + (pi/4) Phi nu_w g_w)
 //! ```
 //!
-//! and mirrored at the top. The printed discrete forms (8.12)-(8.17) are garbled (their
-//! (8.12) divides by mu in one place and multiplies in the other); these are derived here.
+//! and mirrored at the top. The printed discrete forms (8.12)-(8.17) are garbled ((8.12)
+//! divides by mu in one place and multiplies in the other; (8.16) has no plain theta_1 term);
+//! these are derived here.
 //! [`Walls::NoSlipAdiabatic`] (u_w = wall speed, q = 0) is the option for tests, and
 //! [`Walls::ShearPeriodic`] replaces the walls by Lees-Edwards periodic images (the two end
 //! faces are interior faces between the last cell and the first one's image, whose u_x is
