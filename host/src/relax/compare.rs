@@ -5,18 +5,20 @@
 use super::initial::DemInterval;
 use super::Outcome;
 use crate::output::dir::OutputDir;
+use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::spacetime::{self, Grid};
 use crate::output::table::write_columns;
 use anyhow::Result;
 use std::fmt::Write as _;
 
 /// Files the comparison writes.
-pub const FILES: [&str; 5] = [
+pub const FILES: [&str; 6] = [
     "dem-spacetime-nu.svg",
     "dem-spacetime-theta.svg",
     "dem-spacetime-ux.svg",
     "dem-spacetime-uy.svg",
     "compare.csv",
+    "clusters.svg",
 ];
 
 /// Two clusters closer than this (in sigma) count as merged.
@@ -139,6 +141,31 @@ pub fn summary(
             "pde_uy_rms",
         ],
         &refs,
+    )?;
+    let tracks = [
+        ("DEM, lower cluster", 1, Style::Points),
+        ("DEM, upper cluster", 2, Style::Points),
+        ("PDE, lower cluster", 3, Style::Line),
+        ("PDE, upper cluster", 4, Style::Line),
+    ];
+    let series: Vec<Series> = tracks
+        .iter()
+        .map(|&(label, c, style)| Series {
+            label,
+            x: &cols[0],
+            y: &cols[c],
+            style,
+        })
+        .collect();
+    plot_svg(
+        &out.file("clusters.svg")?,
+        &Plot {
+            title: "densest point of each half: DEM and PDE",
+            x_label: "t (DEM time)",
+            y_label: "y",
+            log_y: false,
+        },
+        &series,
     )?;
     let merger = |lo: &[f64], up: &[f64]| {
         (0..cols[0].len())
