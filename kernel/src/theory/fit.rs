@@ -356,18 +356,26 @@ impl<R: Real> Ctx<'_, '_, R> {
     ) -> Result<(R, Eval<R>), FitError<R>> {
         let (elo, ehi) = self.opts.eps_range;
         let (llo, lhi) = (elo.ln(), ehi.ln());
-        let coarse = self.opts.eps_scan.max(2);
+        let mut coarse = self.opts.eps_scan.max(2);
         let mut best: Option<(u32, Eval<R>)> = None;
-        for k in 0..=coarse {
-            let le = llo + (lhi - llo) * R::from_u32(k) / R::from_u32(coarse);
-            match self.at(e, le.exp(), scratch, solves) {
-                Ok(ev) => {
-                    if best.as_ref().is_none_or(|(_, b)| ev.s < b.s) {
-                        best = Some((k, ev));
+        // A band of solutions narrower than the scan's step is found by halving the step, up
+        // to three times, before the fit gives up at this e.
+        for _ in 0..4 {
+            for k in 0..=coarse {
+                let le = llo + (lhi - llo) * R::from_u32(k) / R::from_u32(coarse);
+                match self.at(e, le.exp(), scratch, solves) {
+                    Ok(ev) => {
+                        if best.as_ref().is_none_or(|(_, b)| ev.s < b.s) {
+                            best = Some((k, ev));
+                        }
                     }
+                    Err(err) => *last_err = err,
                 }
-                Err(err) => *last_err = err,
             }
+            if best.is_some() {
+                break;
+            }
+            coarse *= 2;
         }
         let (k, ev) = best.ok_or(FitError::NoSolution(*last_err))?;
         let step = (lhi - llo) / R::from_u32(coarse);
