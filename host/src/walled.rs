@@ -267,8 +267,14 @@ pub fn run(a: &WalledArgs) -> Result<()> {
     let (p_dem, p_se) = average(&dem.mean[3], &dem.se[3], bulk);
     let (tau_dem, tau_se) = average(&dem.mean[4], &dem.se[4], bulk);
     let nu_max = dem.mean[0].iter().fold(0.0f64, |m, v| m.max(*v));
-    let mut guesses = vec![[nu_max.min(0.85), p_dem.max(1e-6), tau_dem.min(-1e-7)]];
-    for nu0 in [0.05, 0.08, 0.1, 0.2, 0.4, 0.6, 0.8] {
+    // Centres well inside the radial distribution's packing limit (shots that start next to a
+    // pole crawl).
+    let nu_top = 0.95 * c.max_density();
+    let mut guesses = vec![[nu_max.min(nu_top), p_dem.max(1e-6), tau_dem.min(-1e-7)]];
+    for nu0 in [0.05, 0.08, 0.1, 0.2, 0.4, 0.6, 0.8]
+        .into_iter()
+        .filter(|v| *v < nu_top)
+    {
         for p in [1e-4, 3e-4, 1e-3, 1e-2] {
             for ratio in [0.1, 0.3, 0.6] {
                 guesses.push([nu0, p, -ratio * p]);

@@ -126,7 +126,10 @@ impl<R: Real> WalledCouette<R> {
     /// (nu, u_x, q, int nu) at y from the centre state (nu0, 0, 0, 0).
     fn shoot(&self, nu0: R, p: R, tau: R, y: R) -> Result<[R; 4], WalledError<R>> {
         let bad = WalledError::Shooting { nu0, p, tau };
-        let opts = OdeOptions::new(R::from_f64(1e-12), R::from_f64(1e-14));
+        let mut opts = OdeOptions::new(R::from_f64(1e-12), R::from_f64(1e-14));
+        // A profile across half a channel takes hundreds of steps; a shot that creeps toward
+        // the pole of g is a failed shot, not worth 100,000 of them.
+        opts.max_steps = 20_000;
         let mut ode =
             Dopri5::new(R::ZERO, [nu0, R::ZERO, R::ZERO, R::ZERO], opts).map_err(|_| bad)?;
         let packing = self.coeffs.max_density();
