@@ -146,23 +146,20 @@ fn read_dem(run: &Path, t_min: Option<f64>, block: f64) -> Result<Dem> {
     if nb < 2 {
         bail!("the steady window t >= {t_min} holds {nb} block(s) of {block}: need at least 2");
     }
-    let take = |v: &Vec<Vec<f64>>, i: usize| v[i].clone();
+    // (nu, theta, u_x) from the profiles, then (P_yy, P_xy) from the stress.
+    let five = |p: &[Vec<f64>], s: &[Vec<f64>]| -> [Vec<f64>; 5] {
+        [0, 1, 2, 3, 4].map(|i| {
+            if i < 3 {
+                p[i].clone()
+            } else {
+                s[i - 3].clone()
+            }
+        })
+    };
     Ok(Dem {
         y: prof.get("y")[..slabs].to_vec(),
-        mean: [
-            take(&pm, 0),
-            take(&pm, 1),
-            take(&pm, 2),
-            take(&sm, 0),
-            take(&sm, 1),
-        ],
-        se: [
-            take(&ps, 0),
-            take(&ps, 1),
-            take(&ps, 2),
-            take(&ss, 0),
-            take(&ss, 1),
-        ],
+        mean: five(&pm, &sm),
+        se: five(&ps, &ss),
         blocks: nb,
         window: (t_min, t_end),
     })

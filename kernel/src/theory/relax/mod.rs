@@ -434,14 +434,7 @@ impl<'a, R: Real, M: Model> Relax<'a, R, M> {
         }
         let evals = step::advance::<R, M>(self, dt, integrator)?;
         self.t += dt;
-        rhs::check_state(
-            self.state,
-            self.channel.cells,
-            self.h,
-            self.channel.height,
-            self.t,
-            self.coeffs.max_density(),
-        )?;
+        self.check()?;
         Ok(evals)
     }
 }

@@ -203,7 +203,36 @@ fn end_faces<R: Real, M: Model>(
     }
 }
 
-/// The rates d state / dt into `rate` (same layout as `state`, both of length 4 n, n >= 3).
+/// Calls `f(k, cell k's primitives, the face below it, the face above it)` for every cell, in
+/// order, each face computed once.
+#[inline]
+fn for_each_cell<R: Real, M: Model>(
+    ch: &Channel<R>,
+    c: &Coefficients<R>,
+    h: R,
+    state: &[R],
+    mut f: impl FnMut(usize, [R; 4], &Face<R>, &Face<R>),
+) {
+    let n = ch.cells;
+    let p = |k: usize| primitive(state, n, k);
+    let (bottom, top) = end_faces::<R, M>(ch, c, h, state);
+    let mut lower = bottom;
+    let mut cur = p(0);
+    for k in 0..n {
+        let (upper, next) = if k + 1 < n {
+            let next = p(k + 1);
+            (interior::<R, M>(c, cur, next, h), next)
+        } else {
+            (top, cur)
+        };
+        f(k, cur, &lower, &upper);
+        lower = upper;
+        cur = next;
+    }
+}
+
+/// The rates d state / dt into `rate` (same layout as `state`, both of length 4 n, n >= 3),
+/// plus the caller's `forcing` if any.
 pub(super) fn rates<R: Real, M: Model>(
     ch: &Channel<R>,
     c: &Coefficients<R>,
@@ -213,16 +242,7 @@ pub(super) fn rates<R: Real, M: Model>(
     forcing: Option<&[R]>,
 ) {
     let n = ch.cells;
-    let p = |k: usize| primitive(state, n, k);
-    let (bottom, top) = end_faces::<R, M>(ch, c, h, state);
-    let mut lower = bottom;
-    for k in 0..n {
-        let upper = if k + 1 < n {
-            interior::<R, M>(c, p(k), p(k + 1), h)
-        } else {
-            top
-        };
-        let [nu, ux, uy, th] = p(k);
+    for_each_cell::<R, M>(ch, c, h, state, |k, [nu, ux, uy, th], lower, upper| {
         let dmass = (upper.mass - lower.mass) / h;
         let div_u = (upper.uy - lower.uy) / h;
         let (c0, c1) = (c.chi0(nu).v, c.chi1(nu).v);
@@ -237,8 +257,7 @@ pub(super) fn rates<R: Real, M: Model>(
         rate[n + k] = rx;
         rate[2 * n + k] = ry;
         rate[3 * n + k] = -(upper.e - lower.e) / h + (upper.work + lower.work) * R::HALF - chi;
-        lower = upper;
-    }
+    });
     if let Some(f) = forcing {
         for (r, s) in rate.iter_mut().zip(f) {
             *r += *s;
@@ -265,20 +284,10 @@ pub(super) fn stiffness<R: Real, M: Model>(
     c: &Coefficients<R>,
     h: R,
 ) -> (R, R) {
-    let n = ch.cells;
-    let p = |k: usize| primitive(state, n, k);
     let (mut rho, mut sig) = (R::ZERO, R::ZERO);
-    let (bottom, top) = end_faces::<R, M>(ch, c, h, state);
-    let mut lower = bottom;
-    for k in 0..n {
-        let upper = if k + 1 < n {
-            interior::<R, M>(c, p(k), p(k + 1), h)
-        } else {
-            top
-        };
+    for_each_cell::<R, M>(ch, c, h, state, |_, _, lower, upper| {
         rho = rho.max(R::TWO * (lower.diff + upper.diff) / (h * h));
         sig = sig.max(upper.signal).max(lower.signal);
-        lower = upper;
-    }
+    });
     (rho, sig)
 }
