@@ -1,0 +1,463 @@
+//! The simulation pipeline: one [`Sim::step`] runs, in a fixed order, the neighbour-list check
+//! (and rebuild), the pair loop, the integrator, the walls and the seams.
+//!
+//! Storage order: indices 0..N are the free discs, then the lower wall's discs, then the upper
+//! wall's (walls only). Wall discs are integrated with their wall, never as particles.
+//!
+//! Invariants the hot loops rely on (established by [`Sim::new`] and the rebuild, and checked by
+//! [`Sim::resume`] for buffers from outside): every neighbour-list row lies inside the partner
+//! array; every entry is a pair (i, j) of disc indices with i < j, i a free disc, and knows its
+//! row (`owner`); all per-disc arrays have the same length n (spin arrays empty for
+//! non-rotating models).
+
+use core::marker::PhantomData;
+
+use super::boundary::{wrap, Boundary, Images, LeesEdwards, PeriodicX, WallParams, WallState};
+use super::cells::Grid;
+use super::contact::ContactForce;
+use super::error::{InitError, SetupError, StepError};
+use super::forces::{pair_contact, sweep, Kinematics, Rows, Sweep};
+use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
+use super::model::Model;
+use super::neighbours::{carry_history, gather, CellLists, ListRef, Search};
+use super::parallel::{build_incoming, gathered, DiscJob, Executor, PairJob, Parallel, MAX_JOBS};
+use super::params::ContactLaw;
+use super::scene::{Integrator, Scene};
+use super::storage::{Buffers, Capacity, CapacityError};
+use crate::rng::Rng;
+use crate::Real;
+
+/// The scalar part of the state: clocks, walls, the seam and the neighbour-list bookkeeping.
+/// With the buffers it is the complete state (a checkpoint stores both).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Clock<R> {
+    /// Simulated time.
+    pub time: R,
+    /// Steps taken.
+    pub steps: u64,
+    /// The lower (index 0) and upper (index 1) walls.
+    pub walls: [WallState<R>; 2],
+    /// x offset of the upper Lees-Edwards image, in [0, W).
+    pub seam_offset: R,
+    /// Whether the previous-force arrays hold the forces of the last pair loop (F(t - dt) for
+    /// Adams-Bashforth-2, F(t) for velocity Verlet).
+    pub forces_valid: bool,
+    /// Bound on the displacement of any disc since the last rebuild.
+    pub displacement: R,
+    /// |seam drift| since the last rebuild.
+    pub seam_drift: R,
+    /// Whether a neighbour list is built.
+    pub list_valid: bool,
+    /// Which of the two list buffers is current.
+    pub list: u8,
+    /// Neighbour-list rebuilds so far.
+    pub rebuilds: u64,
+}
+
+/// A touching pair at the current state ([`Sim::for_each_contact`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairContact<R> {
+    /// Storage index of the first disc (a free particle).
+    pub i: usize,
+    /// Storage index of the second disc, > i (a wall disc if >= the particle count).
+    pub j: usize,
+    /// The branch vector x_i - x_j (minimum image).
+    pub branch: [R; 2],
+    /// The contact law's result at the current state (force on i; j feels the opposite).
+    pub force: ContactForce<R>,
+    /// The stored tangential displacement u_t (zero for non-rotating models).
+    pub history: R,
+}
+
+/// What a step did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepReport {
+    /// Touching pairs in the step's force computation.
+    pub contacts: u32,
+    /// Whether the neighbour list was rebuilt.
+    pub rebuilt: bool,
+}
+
+/// A simulation of scene `Scene` with model `M` in borrowed storage.
+#[derive(Debug)]
+pub struct Sim<'a, R: Real, M: Model> {
+    scene: Scene<R>,
+    law: ContactLaw<R>,
+    b: Buffers<'a, R>,
+    grid: Grid<R>,
+    per_row: usize,
+    free: usize,
+    n: usize,
+    wall_discs: usize,
+    clock: Clock<R>,
+    model: PhantomData<M>,
+}
+
+/// Read access to the discs (all slices of length N: free particles only), in storage order.
+/// The storage order changes at every neighbour-list rebuild (the discs are kept in cell
+/// order); `id` is each disc's permanent identity (its index at creation).
+#[derive(Clone, Copy, Debug)]
+pub struct ParticleView<'s, R> {
+    /// Identity of the disc in each storage slot.
+    pub id: &'s [u32],
+    /// Positions [x, y], x in [0, W).
+    pub pos: &'s [[R; 2]],
+    /// Velocities [vx, vy].
+    pub vel: &'s [[R; 2]],
+    /// Spin (empty for non-rotating models).
+    pub spin: &'s [R],
+}
+
+impl<'a, R: Real, M: Model> Sim<'a, R, M> {
+    /// Checks the scene against the capacity and carves the caller's buffers (sized by
+    /// [`Capacity::storage`]). The discs start at rest at the origin: place them with
+    /// [`randomize`](Self::randomize) or [`set_particle`](Self::set_particle).
+    pub fn new(
+        scene: &Scene<R>,
+        cap: &Capacity,
+        reals: &'a mut [R],
+        indices: &'a mut [u32],
+    ) -> Result<Self, SetupError> {
+        let (law, grid) = Self::check(scene, cap)?;
+        let mut b = Buffers::carve::<M>(cap, reals, indices)?;
+        for s in b.row_start.iter_mut() {
+            s.fill(0);
+        }
+        let mut sim = Self::assemble(scene, law, b, grid, cap, Clock::default());
+        sim.reset_state();
+        Ok(sim)
+    }
+
+    /// Continues a simulation from a checkpoint: `reals` and `indices` hold the buffers of a
+    /// `Sim` of the same scene, capacity and model (saved between steps) and `clock` its
+    /// [`Clock`]. The run then continues bit-identically: the buffers hold every disc, the
+    /// neighbour lists with their tangential histories and the previous forces the integrator
+    /// needs.
+    pub fn resume(
+        scene: &Scene<R>,
+        cap: &Capacity,
+        reals: &'a mut [R],
+        indices: &'a mut [u32],
+        clock: Clock<R>,
+    ) -> Result<Self, SetupError> {
+        let (law, grid) = Self::check(scene, cap)?;
+        let b = Buffers::carve::<M>(cap, reals, indices)?;
+        let mut sim = Self::assemble(scene, law, b, grid, cap, clock);
+        sim.check_resumed()?;
+        Ok(sim)
+    }
+
+    /// The checks of [`resume`](Self::resume): everything the hot loops index with must be in
+    /// range (the identities a permutation, the current neighbour list well formed: rows
+    /// increasing and within the capacity, every entry (i, j) with i < j < n, no two wall
+    /// discs, at most the capacity per row). The rows' entry owners are derived data and are
+    /// rebuilt here rather than trusted.
+    fn check_resumed(&mut self) -> Result<(), SetupError> {
+        let bad = |what| Err(SetupError::BadCheckpoint { what });
+        let (n, free) = (self.n, self.free);
+        if self.clock.list > 1 {
+            return bad("the clock's current list is neither 0 nor 1");
+        }
+        // Identities: a permutation of 0..free (cell_of is scratch here, marked per identity).
+        let seen = &mut self.b.cell_of[..free];
+        seen.fill(0);
+        for &id in &self.b.id[..free] {
+            match seen.get_mut(id as usize) {
+                Some(s) if *s == 0 => *s = 1,
+                _ => return bad("the disc identities are not a permutation of the particles"),
+            }
+        }
+        if !self.clock.list_valid {
+            return Ok(());
+        }
+        let l = self.clock.list as usize;
+        let (start, partner) = (&self.b.row_start[l][..=n], &self.b.partner[l]);
+        if start[0] != 0 || start[n] as usize > partner.len() {
+            return bad("the neighbour list's rows lie outside its storage");
+        }
+        for (i, row) in start.windows(2).enumerate() {
+            let (a, z) = (row[0] as usize, row[1] as usize);
+            if z < a || z - a > self.per_row {
+                return bad("a neighbour-list row is decreasing or longer than the capacity");
+            }
+            for &j in &partner[a..z] {
+                let j = j as usize;
+                if j <= i || j >= n || (i >= free && j >= free) {
+                    return bad("a neighbour-list entry is not a pair (i, j) with i < j < n");
+                }
+            }
+        }
+        fill_owners(start, self.b.owner);
+        Ok(())
+    }
+
+    /// Validates the scene against the capacity; returns the law and the cell grid.
+    fn check(scene: &Scene<R>, cap: &Capacity) -> Result<(ContactLaw<R>, Grid<R>), SetupError> {
+        let law = scene.validate()?;
+        let n = scene.discs();
+        if n > cap.particles || n > u32::MAX as usize {
+            return Err(CapacityError::Particles {
+                needed: n,
+                capacity: cap.particles,
+            }
+            .into());
+        }
+        let cutoff = scene.contact.diameter + scene.skin;
+        let half = scene.height * R::HALF;
+        let grid = match scene.boundary {
+            Boundary::Walls(_) => Grid::new(scene.width, -half, half, cutoff, false, cap.cells)?,
+            Boundary::LeesEdwards { .. } => {
+                if !(cutoff < half) {
+                    return Err(SetupError::BoxTooSmall);
+                }
+                Grid::new(scene.width, -half, half, cutoff, true, cap.cells)?
+            }
+        };
+        Ok((law, grid))
+    }
+
+    fn assemble(
+        scene: &Scene<R>,
+        law: ContactLaw<R>,
+        b: Buffers<'a, R>,
+        grid: Grid<R>,
+        cap: &Capacity,
+        clock: Clock<R>,
+    ) -> Self {
+        Self {
+            scene: *scene,
+            law,
+            b,
+            grid,
+            per_row: cap.neighbours,
+            free: scene.particles,
+            n: scene.discs(),
+            wall_discs: scene.wall_discs(),
+            clock,
+            model: PhantomData,
+        }
+    }
+
+    fn reset_state(&mut self) {
+        let n = self.n;
+        for a in [
+            &mut self.b.discs.pos,
+            &mut self.b.discs.vel,
+            &mut self.b.discs.force,
+            &mut self.b.discs.force_prev,
+        ] {
+            a[..n].fill([R::ZERO; 2]);
+        }
+        if M::ROTATION {
+            for a in [
+                &mut self.b.discs.spin,
+                &mut self.b.discs.torque,
+                &mut self.b.discs.torque_prev,
+            ] {
+                a[..n].fill(R::ZERO);
+            }
+        }
+        for (k, id) in self.b.id[..n].iter_mut().enumerate() {
+            *id = k as u32;
+        }
+        self.clock = Clock::default();
+        self.place_walls();
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &Scene<R> {
+        &self.scene
+    }
+
+    /// The scalar state.
+    pub fn clock(&self) -> &Clock<R> {
+        &self.clock
+    }
+
+    /// The free discs.
+    pub fn particles(&self) -> ParticleView<'_, R> {
+        let f = self.free;
+        ParticleView {
+            id: &self.b.id[..f],
+            pos: &self.b.discs.pos[..f],
+            vel: &self.b.discs.vel[..f],
+            spin: if M::ROTATION {
+                &self.b.discs.spin[..f]
+            } else {
+                &[]
+            },
+        }
+    }
+
+    /// The wall discs (empty for Lees-Edwards): positions and velocities of the lower wall's
+    /// discs, then the upper wall's, in their fixed order; their identities follow the
+    /// particles' (N + k). They move rigidly with their walls and do not spin.
+    pub fn wall_discs(&self) -> (&[[R; 2]], &[[R; 2]]) {
+        let (f, n) = (self.free, self.n);
+        (&self.b.discs.pos[f..n], &self.b.discs.vel[f..n])
+    }
+
+    /// Sets the free disc with identity `id` (ignored if there is none; the spin is ignored by
+    /// non-rotating models). x is wrapped into [0, W). Invalidates the neighbour list and the
+    /// stored forces.
+    pub fn set_particle(&mut self, id: usize, pos: (R, R), vel: (R, R), spin: R) {
+        let f = self.free;
+        let Some(i) = self.b.id[..f].iter().position(|&k| k as usize == id) else {
+            return;
+        };
+        let lx = self.scene.width;
+        self.b.discs.pos[i] = [pos.0 - lx * (pos.0 / lx).floor(), pos.1];
+        self.b.discs.vel[i] = [vel.0, vel.1];
+        if M::ROTATION {
+            self.b.discs.spin[i] = spin;
+        }
+        self.clock.list_valid = false;
+        self.clock.forces_valid = false;
+    }
+
+    /// The y range a free disc's centre may occupy: inside the walls' reach, or the whole
+    /// Lees-Edwards period.
+    fn free_region(&self) -> (R, R) {
+        let half = self.scene.height * R::HALF;
+        match self.scene.boundary {
+            Boundary::Walls(_) => (
+                -half + self.scene.contact.diameter,
+                half - self.scene.contact.diameter,
+            ),
+            Boundary::LeesEdwards { .. } => (-half, half),
+        }
+    }
+
+    /// Random non-overlapping positions (random sequential addition, up to 10,000 tries per
+    /// disc) and Maxwellian velocities of temperature `theta` = <|c|^2> (each component has
+    /// variance theta / 2 for m = 1; in general theta / (2m)), with the mean velocity removed;
+    /// spins zero; walls at rest; time zero.
+    pub fn randomize(&mut self, rng: &mut Rng, theta: R) -> Result<(), InitError> {
+        if !(theta >= R::ZERO) || !theta.is_finite() {
+            return Err(InitError::BadTemperature);
+        }
+        self.reset_state();
+        let (y_lo, y_hi) = self.free_region();
+        let lx = self.scene.width;
+        let d2 = self.scene.contact.diameter.sq();
+        let images = PeriodicX {
+            lx,
+            half_lx: lx * R::HALF,
+        };
+        let le = self.le_images();
+        const TRIES: u32 = 10_000;
+        for i in 0..self.free {
+            let mut placed = false;
+            for _ in 0..TRIES {
+                let x = rng.uniform::<R>() * lx;
+                let y = y_lo + rng.uniform::<R>() * (y_hi - y_lo);
+                let clear = (0..i).all(|j| {
+                    let [xj, yj] = self.b.discs.pos[j];
+                    let (dx, dy) = (x - xj, y - yj);
+                    let (dx, dy, _) = match self.scene.boundary {
+                        Boundary::Walls(_) => images.image(dx, dy, R::ZERO),
+                        Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
+                    };
+                    dx * dx + dy * dy >= d2
+                });
+                if clear {
+                    self.b.discs.pos[i] = [x, y];
+                    placed = true;
+                    break;
+                }
+            }
+            if !placed {
+                return Err(InitError::CannotPlace {
+                    placed: i,
+                    requested: self.free,
+                });
+            }
+        }
+        let scale = (theta / (R::TWO * self.scene.mass)).sqrt();
+        let f = self.free;
+        for i in 0..f {
+            let vx = scale * rng.normal::<R>();
+            self.b.discs.vel[i] = [vx, scale * rng.normal::<R>()];
+        }
+        if f > 0 {
+            let inv = R::ONE / R::from_u32(f as u32);
+            let [mx, my] = self.b.discs.vel[..f]
+                .iter()
+                .fold([R::ZERO; 2], |[sx, sy], &[vx, vy]| [sx + vx, sy + vy]);
+            let (mx, my) = (mx * inv, my * inv);
+            for v in self.b.discs.vel[..f].iter_mut() {
+                *v = [v[0] - mx, v[1] - my];
+            }
+        }
+        Ok(())
+    }
+
+    fn le_images(&self) -> LeesEdwards<R> {
+        let speed = match self.scene.boundary {
+            Boundary::LeesEdwards { speed } => speed,
+            Boundary::Walls(_) => R::ZERO,
+        };
+        let (lx, ly) = (self.scene.width, self.scene.height);
+        LeesEdwards {
+            lx,
+            half_lx: lx * R::HALF,
+            inv_lx: R::ONE / lx,
+            ly,
+            half_ly: ly * R::HALF,
+            offset: self.clock.seam_offset,
+            du: R::TWO * speed,
+        }
+    }
+
+    fn periodic_x(&self) -> PeriodicX<R> {
+        PeriodicX {
+            lx: self.scene.width,
+            half_lx: self.scene.width * R::HALF,
+        }
+    }
+
+    fn wall_params(&self) -> Option<WallParams<R>> {
+        match self.scene.boundary {
+            Boundary::Walls(w) => Some(w),
+            Boundary::LeesEdwards { .. } => None,
+        }
+    }
+
+    /// Puts the wall discs where their walls are, with their walls' velocity.
+    fn place_walls(&mut self) {
+        let nw = self.wall_discs;
+        if nw == 0 {
+            return;
+        }
+        let lx = self.scene.width;
+        let spacing = lx / R::from_u32(nw as u32);
+        let half = self.scene.height * R::HALF;
+        for (w, wall) in self.clock.walls.iter().enumerate() {
+            let shift = wall.x - lx * (wall.x / lx).floor();
+            let y = if w == 0 { -half } else { half };
+            let first = self.free + w * nw;
+            for k in 0..nw {
+                let i = first + k;
+                self.b.discs.pos[i] = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
+                self.b.discs.vel[i] = [wall.u, R::ZERO];
+            }
+        }
+    }
+
+    /// The acceleration of wall w (4.1) at its velocity `u` with the force of the last pair loop.
+    fn wall_acceleration(&self, w: usize, u: R) -> R {
+        let Some(p) = self.wall_params() else {
+            return R::ZERO;
+        };
+        let target = if w == 0 { -p.speed } else { p.speed };
+        let mass = p.mass_ratio * self.scene.mass * R::from_u32(self.wall_discs as u32);
+        -p.gamma * (u - target) + self.clock.walls[w].f_ex / mass
+    }
+}
+
+mod contacts;
+mod rebuild;
+mod step;
+
+use rebuild::fill_owners;
