@@ -1,0 +1,164 @@
+//! A resolved scene: the check against the kernel, what the contact law means (restitution,
+//! contact times), and the scene written back as TOML.
+
+use super::*;
+
+impl Resolved {
+    pub(super) fn check_with_kernel(&self) -> Result<(), SetupError> {
+        fn try_new<M: Model>(r: &Resolved) -> Result<(), SetupError> {
+            // Sim::new checks the scene against the capacity; the buffers it needs are sized
+            // from the capacity, so this allocates what a run would.
+            r.scene.validate()?;
+            let size = r.capacity.storage::<M>();
+            let mut reals = vec![0.0f64; size.reals];
+            let mut idx = vec![0u32; size.indices];
+            Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut idx).map(|_| ())
+        }
+        match self.model {
+            ModelKind::Frictional => try_new::<Frictional>(self),
+            ModelKind::Smooth => try_new::<Smooth>(self),
+        }
+    }
+
+    /// Restitution and contact time of a particle pair (reduced mass m/2).
+    pub fn pair_contact(&self) -> Option<NormalContact<f64>> {
+        let c = &self.scene.contact;
+        NormalContact::new(c.k_n, c.eta_n, 0.5 * self.scene.mass).ok()
+    }
+
+    /// Restitution and contact time against a wall disc (reduced mass ~m: the wall is heavy).
+    pub fn wall_contact(&self) -> Option<NormalContact<f64>> {
+        let c = &self.scene.contact;
+        match self.scene.boundary {
+            Boundary::Walls(w) => {
+                let mw = w.mass_ratio * self.scene.mass * self.scene.wall_discs() as f64;
+                let m_red = self.scene.mass * mw / (self.scene.mass + mw);
+                NormalContact::new(c.k_n, c.eta_n, m_red).ok()
+            }
+            Boundary::LeesEdwards { .. } => None,
+        }
+    }
+
+    /// Mean area fraction N (pi sigma^2/4) / (W Delta).
+    pub fn area_fraction(&self) -> f64 {
+        let s = &self.scene;
+        s.particles as f64 * std::f64::consts::PI * s.contact.diameter.powi(2)
+            / 4.0
+            / (s.width * s.height)
+    }
+
+    /// The resolved scene as TOML: every key with its value (defaults filled in), which reads
+    /// back to the same scene, plus a `[derived]` table (restitution, contact times, dt / t_c,
+    /// area fraction, wall discs, steps) for the reader.
+    pub fn to_toml(&self) -> String {
+        let s = &self.scene;
+        let c = &s.contact;
+        let mut out = String::new();
+        let mut line = |l: String| {
+            out.push_str(&l);
+            out.push('\n');
+        };
+        let model = match self.model {
+            ModelKind::Frictional => "frictional",
+            ModelKind::Smooth => "smooth",
+        };
+        let integrator = match s.integrator {
+            Integrator::AdamsBashforth2 => "adams-bashforth-2",
+            Integrator::VelocityVerlet => "velocity-verlet",
+        };
+        line("# The resolved scene: every default filled in, written by granshear.".into());
+        line(format!("name = {:?}", self.name));
+        line(format!("model = {model:?}"));
+        line(format!("integrator = {integrator:?}"));
+        line(format!("seed = {}", self.seed));
+        line(String::new());
+        line("[particles]".into());
+        line(format!("count = {}", s.particles));
+        line(format!("diameter = {:?}", c.diameter));
+        line(format!("mass = {:?}", s.mass));
+        line(format!("inertia = {:?}", s.inertia));
+        line(format!("temperature = {:?}", self.temperature));
+        line(String::new());
+        line("[box]".into());
+        line(format!("width = {:?}", s.width));
+        line(format!("height = {:?}", s.height));
+        line(String::new());
+        line("[boundary]".into());
+        match s.boundary {
+            Boundary::Walls(w) => {
+                line("kind = \"walls\"".into());
+                line(format!("speed = {:?}", w.speed));
+                line(format!("gamma = {:?}", w.gamma));
+                line(format!("mass_ratio = {:?}", w.mass_ratio));
+            }
+            Boundary::LeesEdwards { speed } => {
+                line("kind = \"lees-edwards\"".into());
+                line(format!("speed = {speed:?}"));
+            }
+        }
+        line(String::new());
+        line("[contact]".into());
+        line(format!("k_n = {:?}", c.k_n));
+        line(format!("eta_n = {:?}", c.eta_n));
+        line(format!("k_t = {:?}", c.k_t));
+        line(format!("eta_t = {:?}", c.eta_t));
+        line(format!("mu = {:?}", c.mu));
+        line(format!(
+            "normal_force = {:?}",
+            match c.normal_force {
+                NormalForce::Repulsive => "repulsive",
+                _ => "linear",
+            }
+        ));
+        line(String::new());
+        line("[time]".into());
+        line(format!("dt = {:?}", s.dt));
+        match self.length {
+            Length::Time(t) => line(format!("duration = {t:?}")),
+            Length::Steps(n) => line(format!("steps = {n}")),
+        }
+        line(String::new());
+        let o = &self.outputs;
+        line("[output]".into());
+        line(format!("energy_interval = {:?}", o.energy_interval));
+        line(format!("profile_interval = {:?}", o.profile_interval));
+        line(format!(
+            "profile_sample_interval = {:?}",
+            o.profile_sample_interval
+        ));
+        line(format!("slabs = {}", o.slabs));
+        line(format!("dump_interval = {:?}", o.dump_interval));
+        line(String::new());
+        line("[capacity]".into());
+        line(format!("neighbours = {}", self.capacity.neighbours));
+        line(format!("cells = {}", self.capacity.cells));
+        line(String::new());
+        line("# Derived, for the reader (ignored when read back).".into());
+        line("[derived]".into());
+        if let Some(p) = self.pair_contact() {
+            line(format!(
+                "e = {:?}  # particle-particle restitution exp(-pi a/b), (3.26)",
+                p.e
+            ));
+            line(format!(
+                "t_c = {:?}  # particle-particle contact time pi/b, (3.25)",
+                p.t_c
+            ));
+            line(format!("dt_over_tc = {:?}", s.dt / p.t_c));
+        }
+        if let Some(w) = self.wall_contact() {
+            line(format!(
+                "e_wall = {:?}  # against a wall disc (reduced mass ~m)",
+                w.e
+            ));
+            line(format!("t_c_wall = {:?}", w.t_c));
+        }
+        line(format!(
+            "area_fraction = {:?}  # N pi sigma^2 / 4 / (W Delta)",
+            self.area_fraction()
+        ));
+        line(format!("wall_discs = {}  # per wall", s.wall_discs()));
+        line(format!("steps = {}", self.length.steps(s.dt)));
+        out
+    }
+}
