@@ -1,0 +1,277 @@
+//! Tests of `granshear run`: outputs, resume, refusal to overwrite.
+
+use super::*;
+use crate::output::table::read_columns;
+
+const TINY: &str = r#"
+name = "tiny"
+seed = 3
+[particles]
+count = 200
+temperature = 1.0
+[box]
+width = 30.0
+height = 30.0
+[time]
+dt_over_tc = 0.02
+duration = 3.0
+[output]
+energy_interval = 0.05
+profile_interval = 1.0
+profile_sample_interval = 0.1
+slabs = 10
+dump_interval = 1.0
+"#;
+
+fn tmp(name: &str) -> PathBuf {
+    let p = std::env::temp_dir().join(format!("granshear-run-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&p);
+    p
+}
+
+#[test]
+fn a_run_resumed_from_its_checkpoint_ends_where_a_straight_run_ends() {
+    let last_energy = |out: &Path| {
+        let text = std::fs::read_to_string(out.join("energy.csv")).unwrap();
+        text.lines().last().unwrap().to_string()
+    };
+    let r3 = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    let n = r3.length.steps(r3.scene.dt);
+    let twice = TINY.replace("duration = 3.0", &format!("steps = {}", 2 * n));
+    let r6 = scene::from_text("tiny.toml", &twice, "tiny").unwrap();
+    let (straight, first, second) = (tmp("straight"), tmp("first"), tmp("second"));
+    execute(&r6, &straight, false, 1, false).unwrap();
+    execute(&r3, &first, false, 1, false).unwrap();
+    // The same scene (dt, box, ...), n more steps from the checkpoint after n steps.
+    let summary = execute_from(
+        &r3,
+        &second,
+        false,
+        1,
+        false,
+        Some(&first.join("checkpoint.postcard")),
+    )
+    .unwrap();
+    assert_eq!(summary.steps, n);
+    assert_eq!(last_energy(&second), last_energy(&straight));
+    // A checkpoint of another scene is refused with a message.
+    let other = scene::from_text(
+        "tiny.toml",
+        &TINY.replace("width = 30.0", "width = 31.0"),
+        "tiny",
+    )
+    .unwrap();
+    let err = execute_from(
+        &other,
+        &tmp("other"),
+        false,
+        1,
+        false,
+        Some(&first.join("checkpoint.postcard")),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("differs from scene"), "{err}");
+    for d in [straight, first, second] {
+        std::fs::remove_dir_all(d).ok();
+    }
+}
+
+#[test]
+fn one_two_and_three_threads_write_identical_results() {
+    let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    let files = |threads: usize| {
+        let out = tmp(&format!("threads{threads}"));
+        execute(&r, &out, false, threads, false).unwrap();
+        let read = |f: &str| std::fs::read(out.join(f)).unwrap();
+        let all = (
+            read("energy.csv"),
+            read("profiles.csv"),
+            read("dump.lammpstrj"),
+            [read("stress.csv"), read("contacts.csv")],
+        );
+        std::fs::remove_dir_all(&out).ok();
+        all
+    };
+    let one = files(1);
+    assert!(one.0.len() > 100 && one.1.len() > 100);
+    assert!(files(2) == one, "2 threads differ from 1");
+    assert!(files(3) == one, "3 threads differ from 1");
+}
+
+#[test]
+fn a_tiny_scene_end_to_end() {
+    let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    let out = tmp("e2e");
+    let s = execute(&r, &out, false, 1, true).unwrap();
+    assert_eq!(s.steps, r.length.steps(r.scene.dt));
+
+    // headers exactly as documented
+    let head = |f: &str| {
+        std::fs::read_to_string(out.join(f))
+            .unwrap()
+            .lines()
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(
+        head("energy.csv"),
+        "t,e_trans,e_rot,e_total,wall_lo_ux,wall_hi_ux"
+    );
+    assert_eq!(head("profiles.csv"), "t,y,nu,ux,uy,theta,omega,theta_rot");
+    assert_eq!(
+        head("stress.csv"),
+        "t,y,pxx,pxy,pyx,pyy,pxx_kin,pxy_kin,pyy_kin"
+    );
+    assert_eq!(
+        head("contacts.csv"),
+        "t,pairs,wall_pairs,in_contact,binary,sliding"
+    );
+
+    // t = 0: a Maxwellian of theta = <|c|^2> = 1 has e_trans = N theta / 2 up to sampling
+    // error (relative sd sqrt(1/N) for the 2N Gaussian components, mean removed), no spin,
+    // walls at rest.
+    let e = read_columns(&out.join("energy.csv"), &ENERGY_COLUMNS).unwrap();
+    let n = 200.0;
+    assert_eq!(e.get("t")[0], 0.0);
+    let e0 = e.get("e_trans")[0];
+    assert!(
+        (e0 / (n * 0.5) - 1.0).abs() < 4.0 / n.sqrt(),
+        "e_trans(0) = {e0}"
+    );
+    assert_eq!(e.get("e_rot")[0], 0.0);
+    assert_eq!(e.get("wall_lo_ux")[0], 0.0);
+    // walls relax at rate gamma_w = 10: at t = 3 they are at -+1 within e^-30 plus the kicks
+    let last = e.rows() - 1;
+    assert!((e.get("t")[last] - 3.0).abs() < r.scene.dt);
+    assert!(
+        (e.get("wall_lo_ux")[last] + 1.0).abs() < 1e-3,
+        "{}",
+        e.get("wall_lo_ux")[last]
+    );
+    assert!((e.get("wall_hi_ux")[last] - 1.0).abs() < 1e-3);
+    // e_total = e_trans + e_rot; inelastic collisions start spinning the discs
+    for k in 0..e.rows() {
+        let sum = e.get("e_trans")[k] + e.get("e_rot")[k];
+        assert!((e.get("e_total")[k] - sum).abs() <= 1e-12 * sum);
+    }
+    assert!(e.get("e_rot")[last] > 0.0);
+
+    // profiles: 3 intervals of 10 slabs; the area fraction integrates to the disc count
+    let p = read_columns(&out.join("profiles.csv"), &["t", "y", "nu"]).unwrap();
+    assert_eq!(p.rows(), 30);
+    assert!((p.get("t")[0] - 0.5).abs() < 0.01);
+    let nu_mean: f64 = p.get("nu")[..10].iter().sum::<f64>() / 10.0;
+    let expected = n * std::f64::consts::PI / 4.0 / (30.0 * 30.0);
+    assert!(
+        (nu_mean - expected).abs() < 1e-9 * expected,
+        "{nu_mean} vs {expected}"
+    );
+
+    // stress: the same 3 x 10 rows; the pressure is positive and the kinetic part of P_xx
+    // is part of the total (the contact virial of repulsive contacts adds to it).
+    let st = read_columns(&out.join("stress.csv"), &["t", "pxx", "pyy", "pxx_kin"]).unwrap();
+    assert_eq!(st.rows(), 30);
+    assert_eq!(st.get("t"), p.get("t"));
+    assert!((0..30).all(|k| st.get("pxx")[k] > 0.0 && st.get("pyy")[k] > 0.0));
+    // contacts: one row per energy row; binary contacts are particle-particle contacts,
+    // whose discs are in contact.
+    let c = read_columns(
+        &out.join("contacts.csv"),
+        &["t", "pairs", "in_contact", "binary"],
+    )
+    .unwrap();
+    assert_eq!(c.get("t"), e.get("t"));
+    assert!((0..c.rows()).all(|k| {
+        let (pairs, binary, touching) = (
+            c.get("pairs")[k],
+            c.get("binary")[k],
+            c.get("in_contact")[k],
+        );
+        binary <= pairs && 2.0 * binary <= touching
+    }));
+    assert!(c.get("pairs").iter().sum::<f64>() > 0.0);
+
+    // dump: frames at t = 0, 1, 2, 3, each with all discs and wall discs by identity
+    let frames = crate::output::dump::read(&out.join("dump.lammpstrj")).unwrap();
+    assert_eq!(frames.len(), 4);
+    let nw = r.scene.wall_discs();
+    assert_eq!(frames[0].discs.len(), 200 + 2 * nw);
+    assert!(frames[3]
+        .discs
+        .iter()
+        .take(200)
+        .enumerate()
+        .all(|(k, d)| d.id as usize == k));
+
+    // plots
+    for f in [
+        "energy.svg",
+        "spacetime-nu.svg",
+        "spacetime-theta.svg",
+        "profiles-late.svg",
+        "stress-late.svg",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    assert!(out.join("snapshots").read_dir().unwrap().count() >= 4);
+    // the late stress profile (the last of the 3 intervals) and its summary lines
+    let late = read_columns(&out.join("stress-late.csv"), &["y", "pyy"]).unwrap();
+    assert_eq!(late.rows(), 10);
+    let summary = std::fs::read_to_string(out.join("summary.txt")).unwrap();
+    assert!(summary.contains("late stress") && summary.contains("% of the particles in contact"));
+
+    // the results are protected
+    let again = execute(&r, &out, false, 1, false).unwrap_err().to_string();
+    assert!(
+        again.contains("--force") && again.contains("scene.toml"),
+        "{again}"
+    );
+    assert!(execute(&r, &out, true, 1, false).is_ok());
+    // the resolved scene reads back to the same scene
+    let back = scene::load(&out.join("scene.toml")).unwrap();
+    assert_eq!(back.scene, r.scene);
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+#[test]
+fn a_bad_scene_fails_before_anything_is_written() {
+    let dir = tmp("bad");
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("bad.toml");
+    std::fs::write(&scene, "[contact]\nk_n = -1.0\n").unwrap();
+    let out = dir.join("out");
+    let args = RunArgs {
+        scene: scene.clone(),
+        out: Some(out.clone()),
+        time: None,
+        steps: None,
+        seed: None,
+        force: false,
+        threads: 1,
+        no_plots: true,
+        resume: None,
+    };
+    let e = format!("{:#}", run(&args).unwrap_err());
+    assert!(
+        e.contains("bad.toml") && e.contains("line 2") && e.contains("contact.k_n"),
+        "{e}"
+    );
+    assert!(!out.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_run_is_reproducible_from_its_seed() {
+    let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    let mut r = r;
+    r.length = Length::Steps(300);
+    let (a, b) = (tmp("seed-a"), tmp("seed-b"));
+    execute(&r, &a, false, 1, false).unwrap();
+    execute(&r, &b, false, 1, false).unwrap();
+    let read = |d: &Path| std::fs::read_to_string(d.join("energy.csv")).unwrap();
+    assert_eq!(read(&a), read(&b));
+    std::fs::remove_dir_all(&a).unwrap();
+    std::fs::remove_dir_all(&b).unwrap();
+}
