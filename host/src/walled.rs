@@ -4,6 +4,7 @@
 //! the phi, Phi that fit the DEM best.
 
 use crate::coefficients::{CoefficientsArg, RadialArg};
+use crate::ladder::stats::Estimate;
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::{read_columns, write_commented};
@@ -101,12 +102,8 @@ fn block_stats(
                 .iter()
                 .map(|&b| sums[b][c][k] / counts[b] as f64)
                 .collect();
-            let m = vals.iter().sum::<f64>() / nb.max(1) as f64;
-            mean[c][k] = m;
-            if nb > 1 {
-                let var = vals.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / (nb - 1) as f64;
-                se[c][k] = (var / nb as f64).sqrt();
-            }
+            let est = Estimate::of(&vals);
+            (mean[c][k], se[c][k]) = (est.mean, est.se);
         }
     }
     (mean, se, nb)
@@ -175,49 +172,38 @@ fn average(mean: &[f64], se: &[f64], keep: impl Fn(usize) -> bool) -> (f64, f64)
     (m, s)
 }
 
-/// Solve with the walls `phi`, `big_phi` from a list of guesses (the DEM's own first).
-fn solve(
-    c: Coefficients<f64>,
-    height: f64,
-    nu_bar: f64,
-    walls: (f64, f64),
-    guesses: &[[f64; 3]],
-) -> Option<WalledSolution<f64>> {
-    let w = WalledCouette {
+/// The walled channel of the run with the walls (phi, Phi).
+fn channel(c: Coefficients<f64>, height: f64, walls: (f64, f64)) -> WalledCouette<f64> {
+    WalledCouette {
         coeffs: c,
         height,
         wall_speed: 1.0,
         phi: walls.0,
         big_phi: walls.1,
-    };
+    }
+}
+
+/// The first solution any of `guesses` (nu0, p, tau) reaches.
+fn solve(w: &WalledCouette<f64>, nu_bar: f64, guesses: &[[f64; 3]]) -> Option<WalledSolution<f64>> {
     guesses.iter().find_map(|g| w.solve(nu_bar, *g).ok())
 }
 
-/// Relative misfit of a solution to the DEM's nu, theta, u_x profiles.
-fn misfit(
-    c: Coefficients<f64>,
-    height: f64,
-    walls: (f64, f64),
-    s: &WalledSolution<f64>,
-    dem: &Dem,
-) -> f64 {
-    let w = WalledCouette {
-        coeffs: c,
-        height,
-        wall_speed: 1.0,
-        phi: walls.0,
-        big_phi: walls.1,
-    };
-    let n = dem.y.len();
+/// The solution's (nu, theta, u_x) at the DEM's slabs.
+fn profiles(w: &WalledCouette<f64>, s: &WalledSolution<f64>, y: &[f64]) -> Option<[Vec<f64>; 3]> {
+    let n = y.len();
     let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    if w.fill(s, &dem.y, &mut nu, &mut th, &mut ux).is_err() {
-        return f64::INFINITY;
-    }
+    w.fill(s, y, &mut nu, &mut th, &mut ux).ok()?;
+    Some([nu, th, ux])
+}
+
+/// Relative misfit of profiles to the DEM's nu, theta, u_x: the sum over the three fields of
+/// sum (theory - DEM)^2 / sum DEM^2.
+fn misfit(model: &[Vec<f64>; 3], dem: &Dem) -> f64 {
     let rel = |m: &[f64], d: &[f64]| {
         let num: f64 = m.iter().zip(d).map(|(a, b)| (a - b) * (a - b)).sum();
         num / d.iter().map(|b| b * b).sum::<f64>().max(1e-300)
     };
-    rel(&nu, &dem.mean[0]) + rel(&th, &dem.mean[1]) + rel(&ux, &dem.mean[2])
+    (0..3).map(|f| rel(&model[f], &dem.mean[f])).sum()
 }
 
 /// Runs `granshear walled`.
@@ -282,8 +268,9 @@ pub fn run(a: &WalledArgs) -> Result<()> {
     let thesis = (a.phi, a.big_phi);
     // Every distinct solution any guess reaches (the problem can have several branches).
     let mut branches: Vec<WalledSolution<f64>> = Vec::new();
+    let thesis_walls = channel(c, height, thesis);
     for g in &guesses {
-        if let Some(s) = solve(c, height, nu_bar, thesis, std::slice::from_ref(g)) {
+        if let Some(s) = solve(&thesis_walls, nu_bar, std::slice::from_ref(g)) {
             if branches
                 .iter()
                 .all(|b| (b.nu0 - s.nu0).abs() > 1e-4 * (1.0 + b.nu0))
@@ -318,8 +305,9 @@ pub fn run(a: &WalledArgs) -> Result<()> {
                     .map(|b| [b.2.nu0, b.2.p, b.2.tau])
                     .chain(guesses.iter().copied())
                     .collect();
-                if let Some(s) = solve(c, height, nu_bar, w, &seed) {
-                    let m = misfit(c, height, w, &s, &dem);
+                let wc = channel(c, height, w);
+                if let Some(s) = solve(&wc, nu_bar, &seed) {
+                    let m = profiles(&wc, &s, &dem.y).map_or(f64::INFINITY, |v| misfit(&v, &dem));
                     if best.as_ref().is_none_or(|b| m < b.0) {
                         *best = Some((m, w, s));
                     }
@@ -380,16 +368,8 @@ pub fn run(a: &WalledArgs) -> Result<()> {
     }
     let mut model_cols: Vec<(String, [Vec<f64>; 3])> = Vec::new();
     for (k, (name, w, s)) in cases.iter().enumerate() {
-        let wc = WalledCouette {
-            coeffs: c,
-            height,
-            wall_speed: 1.0,
-            phi: w.0,
-            big_phi: w.1,
-        };
-        let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        wc.fill(s, &dem.y, &mut nu, &mut th, &mut ux)
-            .map_err(|err| anyhow::anyhow!("{name}: {err}"))?;
+        let model = profiles(&channel(c, height, *w), s, &dem.y)
+            .with_context(|| format!("{name}: the solution cannot be drawn on the DEM's slabs"))?;
         let [nw, tw, uw, _] = s.wall;
         let _ = writeln!(
             summary,
@@ -401,13 +381,13 @@ pub fn run(a: &WalledArgs) -> Result<()> {
             100.0 * (s.tau / tau_dem - 1.0),
             s.nu0,
             uw - 1.0,
-            misfit(c, height, *w, s, &dem)
+            misfit(&model, &dem)
         );
-        for (f, v) in [("nu", &nu), ("theta", &th), ("ux", &ux)] {
+        for (f, v) in ["nu", "theta", "ux"].iter().zip(&model) {
             header.push(format!("theory{k}_{f}"));
             cols.push(v.clone());
         }
-        model_cols.push((name.clone(), [nu, th, ux]));
+        model_cols.push((name.clone(), model));
     }
     let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
     let refs: Vec<&[f64]> = cols.iter().map(|v| v.as_slice()).collect();

@@ -22,7 +22,7 @@ mod dem;
 mod haff;
 mod report;
 mod shear;
-mod stats;
+pub(crate) mod stats;
 
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
