@@ -456,6 +456,14 @@ impl<R: Real> Coefficients<R> {
         (x * x * self.g_jet(nu)).scale(self.chi1_c)
     }
 
+    /// The values (chi0(nu), chi1(nu)) without their derivatives (the fast path of the
+    /// relaxation solver's cells).
+    #[inline]
+    pub fn chi_parts(&self, nu: R) -> (R, R) {
+        let nu2g = nu * nu * self.g_jet(nu).v;
+        (self.chi0_c * nu2g, self.chi1_c * nu2g)
+    }
+
     /// Collisional dissipation `chi = chi0(nu) theta^(3/2) - chi1(nu) theta div u` (5.50; printed:
     /// `(1 - e^2)/(4 sqrt(2 pi)) nu^2 g theta^(1/2) [4 theta - 3 sqrt(pi/2) theta^(1/2) div u]`,
     /// corrected: twice that).

@@ -241,11 +241,37 @@ pub(super) fn rates<R: Real, M: Model>(
     rate: &mut [R],
     forcing: Option<&[R]>,
 ) {
+    sweep::<R, M, false>(ch, c, h, state, rate, forcing);
+}
+
+/// [`rates`], and in the same sweep the bound of [`stiffness`].
+pub(super) fn rates_and_stiffness<R: Real, M: Model>(
+    ch: &Channel<R>,
+    c: &Coefficients<R>,
+    h: R,
+    state: &[R],
+    rate: &mut [R],
+    forcing: Option<&[R]>,
+) -> (R, R) {
+    sweep::<R, M, true>(ch, c, h, state, rate, forcing)
+}
+
+/// The rates, and with `BOUND` the stiffness bound (else zeros).
+#[inline]
+fn sweep<R: Real, M: Model, const BOUND: bool>(
+    ch: &Channel<R>,
+    c: &Coefficients<R>,
+    h: R,
+    state: &[R],
+    rate: &mut [R],
+    forcing: Option<&[R]>,
+) -> (R, R) {
     let n = ch.cells;
+    let (mut rho, mut sig) = (R::ZERO, R::ZERO);
     for_each_cell::<R, M>(ch, c, h, state, |k, [nu, ux, uy, th], lower, upper| {
         let dmass = (upper.mass - lower.mass) / h;
         let div_u = (upper.uy - lower.uy) / h;
-        let (c0, c1) = (c.chi0(nu).v, c.chi1(nu).v);
+        let (c0, c1) = c.chi_parts(nu);
         let chi1 = if M::FULL { c1 * th * div_u } else { R::ZERO };
         let chi = c0 * th * th.sqrt() - chi1;
         let (mut rx, mut ry) = (-(upper.mx - lower.mx) / h, -(upper.my - lower.my) / h);
@@ -257,12 +283,25 @@ pub(super) fn rates<R: Real, M: Model>(
         rate[n + k] = rx;
         rate[2 * n + k] = ry;
         rate[3 * n + k] = -(upper.e - lower.e) / h + (upper.work + lower.work) * R::HALF - chi;
+        if BOUND {
+            (rho, sig) = bound(rho, sig, lower, upper, h);
+        }
     });
     if let Some(f) = forcing {
         for (r, s) in rate.iter_mut().zip(f) {
             *r += *s;
         }
     }
+    (rho, sig)
+}
+
+/// The running (Gershgorin bound, signal speed) with one more cell.
+#[inline]
+fn bound<R: Real>(rho: R, sig: R, lower: &Face<R>, upper: &Face<R>, h: R) -> (R, R) {
+    (
+        rho.max(R::TWO * (lower.diff + upper.diff) / (h * h)),
+        sig.max(upper.signal).max(lower.signal),
+    )
 }
 
 /// [[P_xy, P_yy] at the bottom wall, the same at the top] (momentum fluxes through the end
@@ -286,8 +325,7 @@ pub(super) fn stiffness<R: Real, M: Model>(
 ) -> (R, R) {
     let (mut rho, mut sig) = (R::ZERO, R::ZERO);
     for_each_cell::<R, M>(ch, c, h, state, |_, _, lower, upper| {
-        rho = rho.max(R::TWO * (lower.diff + upper.diff) / (h * h));
-        sig = sig.max(upper.signal).max(lower.signal);
+        (rho, sig) = bound(rho, sig, lower, upper, h);
     });
     (rho, sig)
 }

@@ -1,7 +1,7 @@
 //! Time steps: classical RK4 and the second-order Runge-Kutta-Chebyshev method (module doc of
 //! [`super`]).
 
-use super::rhs::{rates, stiffness};
+use super::rhs::{rates, rates_and_stiffness};
 use super::{Model, Relax, RelaxError};
 use crate::Real;
 
@@ -70,7 +70,17 @@ pub(super) fn advance<R: Real, M: Model>(
     dt: R,
     integrator: Integrator,
 ) -> Result<u32, RelaxError<R>> {
-    let (rho, signal) = stiffness::<R, M>(r.state, &r.channel, &r.coeffs, r.h);
+    // The first stage's rates and the stiffness bound of the state in one sweep, into the
+    // first work vector, where both methods expect F(y_n).
+    let m = r.state.len();
+    let (rho, signal) = rates_and_stiffness::<R, M>(
+        &r.channel,
+        &r.coeffs,
+        r.h,
+        r.state,
+        &mut r.work[..m],
+        r.forcing,
+    );
     match integrator {
         Integrator::Rk4 => {
             let limit = rk4_limit(rho, signal, r.h);
@@ -112,6 +122,7 @@ pub(super) fn advance<R: Real, M: Model>(
     }
 }
 
+/// RK4 from F(y_n), already in the first work vector.
 fn rk4<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R) {
     let m = r.state.len();
     let (acc, rest) = r.work.split_at_mut(m);
@@ -119,10 +130,8 @@ fn rk4<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R) {
     let ks = &mut rest[..m];
     let y = &mut *r.state;
     let half = dt * R::HALF;
-    rates::<R, M>(&r.channel, &r.coeffs, r.h, y, ks, r.forcing);
     for i in 0..m {
-        acc[i] = ks[i];
-        ys[i] = y[i] + half * ks[i];
+        ys[i] = y[i] + half * acc[i];
     }
     for (w, last) in [(half, false), (dt, false), (R::ZERO, true)] {
         rates::<R, M>(&r.channel, &r.coeffs, r.h, ys, ks, r.forcing);
@@ -140,7 +149,8 @@ fn rk4<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R) {
     }
 }
 
-/// RKC2 with `s >= 2` stages (Sommeijer, Shampine & Verwer 1997, eqs. (2.3)-(2.5)).
+/// RKC2 with `s >= 2` stages (Sommeijer, Shampine & Verwer 1997, eqs. (2.3)-(2.5)), from
+/// F(Y_0) already in the first work vector.
 fn rkc<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R, s: u32) {
     let m = r.state.len();
     let (f0, rest) = r.work.split_at_mut(m);
@@ -165,7 +175,6 @@ fn rkc<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R, s: u32) {
             b2 = b_of(t1, t2);
         }
     });
-    rates::<R, M>(&r.channel, &r.coeffs, r.h, y0, f0, r.forcing);
     // Y_0 into yb (Y_{j-2}), Y_1 = Y_0 + b_1 w1 dt F(Y_0) into ya (Y_{j-1}).
     let mu1 = b2 * w1;
     for i in 0..m {
