@@ -179,16 +179,17 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
     let at: Vec<f64> = (0..a.cells)
         .map(|k| -0.5 * a.height + (k as f64 + 0.5) * h)
         .collect();
-    let start = match &dem {
+    // The DEM interval to start from (its time is the PDE's t = 0), or a uniform gas.
+    let (start, t_dem) = match &dem {
         Some(iv) => {
             let picked = initial::pick(iv, a.t_start)?;
-            initial::from_dem(picked, a.initial, a.degree, a.smooth, a.height, &at)?
+            let p = initial::from_dem(picked, a.initial, a.degree, a.smooth, a.height, &at)?;
+            (p, picked.t)
         }
-        None => initial::uniform(a.nu_bar, a.theta0, 1.0, a.height, &at),
-    };
-    let t_dem = match (&dem, a.t_start) {
-        (Some(iv), t) => initial::pick(iv, t)?.t,
-        _ => 0.0,
+        None => (
+            initial::uniform(a.nu_bar, a.theta0, 1.0, a.height, &at),
+            0.0,
+        ),
     };
     let walls = match a.walls {
         WallsArg::JohnsonJackson => Walls::JohnsonJackson {
