@@ -78,3 +78,46 @@ impl StressStorage {
         StressSums::from_buffer(&mut self.0, self.1).expect("sized by buffer_len")
     }
 }
+
+/// The steady Couette model's own profile (y, nu, theta, u_x) on 180 unit slabs of a channel of
+/// height 180 at the stresses (p, tau) and mean `nu_bar`, and the solution's u_x at the wall:
+/// the data for fits that must return the model's parameters.
+pub fn couette_profile(
+    c: granshear_kernel::theory::coeffs::Coefficients<f64>,
+    p: f64,
+    tau: f64,
+    nu_bar: f64,
+) -> ([Vec<f64>; 4], f64) {
+    use granshear_kernel::theory::steady::{Couette, Method};
+    let prob = Couette::new(c, p, tau, 180.0).unwrap();
+    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
+    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
+    let n = y.len();
+    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
+    ([y, nu, th, ux], sol.profile.u_wall)
+}
+
+/// The fit of `profile` (from [`couette_profile`]) with `opts`, starting from `e`.
+pub fn fit_profile(
+    profile: &[Vec<f64>; 4],
+    e: f64,
+    opts: &granshear_kernel::theory::fit::FitOptions<f64>,
+) -> Result<granshear_kernel::theory::fit::Fit<f64>, granshear_kernel::theory::fit::FitError<f64>> {
+    use granshear_kernel::theory::fit::{fit, FitScratch, Measured};
+    let [y, nu, th, ux] = profile;
+    let m = Measured {
+        y,
+        nu,
+        theta: th,
+        ux,
+    };
+    let n = y.len();
+    let (mut a, mut b, mut c) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut scratch = FitScratch {
+        nu: &mut a,
+        theta: &mut b,
+        ux: &mut c,
+    };
+    fit(e, &m, opts, &mut scratch)
+}

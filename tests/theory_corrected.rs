@@ -466,7 +466,8 @@ fn print_tables() {
 
 #[test]
 fn corrected_fit_recovers_e_inside_a_band_narrower_than_the_eps_scan() {
-    use granshear_kernel::theory::fit::{fit, FitOptions, FitScratch, Measured};
+    use granshear_kernel::theory::fit::FitOptions;
+    use granshear_tests::{couette_profile, fit_profile};
     // A synthetic profile made by the corrected model at e = 0.8, eps = 0.1 (inside the
     // corrected band [0.078, 0.121] at nu_bar = 0.12), fitted over the host's e range
     // [0.3, 0.99]: the golden section's first points (e = 0.564, 0.726) have corrected bands
@@ -475,28 +476,11 @@ fn corrected_fit_recovers_e_inside_a_band_narrower_than_the_eps_scan() {
     let (e, p, nu_bar) = (0.8, 0.01, 0.12);
     let tau = -(0.1f64).sqrt() * p;
     let c = Coefficients::new(e, CoefficientSet::Corrected).unwrap();
-    let prob = Couette::new(c, p, tau, H).unwrap();
-    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
-    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
-    let n = y.len();
-    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
-    let m = Measured {
-        y: &y,
-        nu: &nu,
-        theta: &th,
-        ux: &ux,
-    };
-    let (mut a, mut b, mut cc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut scratch = FitScratch {
-        nu: &mut a,
-        theta: &mut b,
-        ux: &mut cc,
-    };
+    let (profile, _) = couette_profile(c, p, tau, nu_bar);
     let mut opts = FitOptions::new(nu_bar, H);
     opts.e_range = Some((0.3, 0.99));
     opts.tol = 1e-4;
-    let f = fit(0.85, &m, &opts, &mut scratch).unwrap();
+    let f = fit_profile(&profile, 0.85, &opts).unwrap();
     // Golden section to 1e-4 on e and log eps: e within ~1e-3, p and tau within 1e-2.
     assert!((f.e - e).abs() < 2e-3, "e = {}", f.e);
     assert!(((f.p - p) / p).abs() < 1e-2, "p = {}", f.p);

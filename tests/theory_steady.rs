@@ -2,12 +2,13 @@
 //! Bagnold (SPEC 8), existence (thesis sec. 6.4) and the fit of (p, tau) (sec. 6.2).
 
 use granshear_kernel::theory::coeffs::{CoefficientSet, Coefficients};
-use granshear_kernel::theory::fit::{fit, FitOptions, FitScratch, Measured};
+use granshear_kernel::theory::fit::FitOptions;
 use granshear_kernel::theory::steady::{existence_band, Couette, Method, SteadyError};
 use granshear_kernel::theory::uniform::{
     bagnold_prefactor, bagnold_tau, critical_eps, printed_bagnold_prefactor, printed_shear_rate,
     shear_rate, UniformShear,
 };
+use granshear_tests::{couette_profile, fit_profile};
 
 const H: f64 = 180.0;
 
@@ -227,33 +228,15 @@ fn existence_errors_fire_on_both_sides_of_the_boundary() {
 fn fit_recovers_the_stresses_of_a_synthetic_profile() {
     // A 180-slab profile made by the model itself at the thesis values: the fit must return them.
     let (e, p, tau, nu_bar) = thesis_cases()[0];
-    let prob = Couette::new(
+    let (profile, u_wall) = couette_profile(
         Coefficients::new(e, CoefficientSet::Printed).unwrap(),
         p,
         tau,
-        H,
-    )
-    .unwrap();
-    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
-    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
-    let n = y.len();
-    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
-    let m = Measured {
-        y: &y,
-        nu: &nu,
-        theta: &th,
-        ux: &ux,
-    };
-    let (mut a, mut b, mut cc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut scratch = FitScratch {
-        nu: &mut a,
-        theta: &mut b,
-        ux: &mut cc,
-    };
+        nu_bar,
+    );
     let mut opts = FitOptions::new(nu_bar, H);
     opts.set = CoefficientSet::Printed;
-    let f = fit(e, &m, &opts, &mut scratch).unwrap();
+    let f = fit_profile(&profile, e, &opts).unwrap();
     // The misfit is flat in eps near the optimum (the profile depends weakly on eps << eps_c),
     // so tau is recovered less tightly than p: 1e-3 relative for both is what a 1e-6 golden
     // tolerance on log eps gives with margin.
@@ -261,7 +244,7 @@ fn fit_recovers_the_stresses_of_a_synthetic_profile() {
     assert!(((f.tau - tau) / tau).abs() < 1e-3, "tau = {}", f.tau);
     assert!(f.residual < 1e-4);
     // The returned solution is at the fitted stresses (u_x at the wall ~ tau / sqrt(p)).
-    assert!((f.solution.profile.u_wall / sol.profile.u_wall - 1.0).abs() < 1e-3);
+    assert!((f.solution.profile.u_wall / u_wall - 1.0).abs() < 1e-3);
 }
 
 #[test]
@@ -269,30 +252,12 @@ fn fit_can_also_recover_e() {
     // Synthetic profile at e = 0.798; the fit starts from e = 0.85 and searches e in [0.7, 0.9]
     // with a coarse tolerance (1e-3 on e and log eps) and a coarse eps scan to keep it fast.
     let (e, p, tau, nu_bar) = thesis_cases()[0];
-    let prob = Couette::new(
+    let (profile, _) = couette_profile(
         Coefficients::new(e, CoefficientSet::Printed).unwrap(),
         p,
         tau,
-        H,
-    )
-    .unwrap();
-    let sol = prob.solve(nu_bar, Method::Quadrature, 1e-12).unwrap();
-    let y: Vec<f64> = (0..180).map(|k| -89.5 + k as f64).collect();
-    let n = y.len();
-    let (mut nu, mut th, mut ux) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    prob.fill(&sol, &y, &mut nu, &mut th, &mut ux).unwrap();
-    let m = Measured {
-        y: &y,
-        nu: &nu,
-        theta: &th,
-        ux: &ux,
-    };
-    let (mut a, mut b, mut cc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut scratch = FitScratch {
-        nu: &mut a,
-        theta: &mut b,
-        ux: &mut cc,
-    };
+        nu_bar,
+    );
     let mut opts = FitOptions::new(nu_bar, H);
     opts.set = CoefficientSet::Printed;
     opts.e_range = Some((0.7, 0.9));
@@ -300,7 +265,7 @@ fn fit_can_also_recover_e() {
     // A narrower, coarser eps scan: the synthetic optimum (2.9e-4) is well inside.
     opts.eps_range = (1e-5, 1e-2);
     opts.eps_scan = 8;
-    let f = fit(0.85, &m, &opts, &mut scratch).unwrap();
+    let f = fit_profile(&profile, 0.85, &opts).unwrap();
     println!(
         "fitted e = {}, p = {}, tau = {}, solves {}",
         f.e, f.p, f.tau, f.solves
