@@ -391,13 +391,7 @@ fn write_output(
     res: &Outcome,
     series: &Series,
 ) -> Result<()> {
-    let n = res.y.len();
-    let rows = res.t.len() * n;
-    let (mut t, mut y) = (Vec::with_capacity(rows), Vec::with_capacity(rows));
-    for &ti in &res.t {
-        t.extend(std::iter::repeat_n(ti, n));
-        y.extend_from_slice(&res.y);
-    }
+    let (t, y) = long_columns(res);
     write_commented(
         &out.file("relax.csv")?,
         comments,
@@ -420,6 +414,19 @@ fn write_output(
     )
 }
 
+/// The (t, y) columns of the long table (one row per output time and cell, cells within times),
+/// the layout of relax.csv and of the DEM's profiles.csv.
+fn long_columns(res: &Outcome) -> (Vec<f64>, Vec<f64>) {
+    let n = res.y.len();
+    let rows = res.t.len() * n;
+    let (mut t, mut y) = (Vec::with_capacity(rows), Vec::with_capacity(rows));
+    for &ti in &res.t {
+        t.extend(std::iter::repeat_n(ti, n));
+        y.extend_from_slice(&res.y);
+    }
+    (t, y)
+}
+
 /// The PDE's space-time maps, and with a DEM run the DEM's beside them (same colour range).
 fn write_maps(
     out: &OutputDir,
@@ -429,8 +436,7 @@ fn write_maps(
     t_dem: f64,
     summary: &mut String,
 ) -> Result<()> {
-    let n = res.y.len();
-    let nt = res.t.len();
+    let (t, y) = long_columns(res);
     // Field indices as in Outcome::fields and DemInterval::fields: (nu, u_x, u_y, theta).
     for (f, name, z, diverging) in [
         (0, "nu", "area fraction nu", false),
@@ -438,19 +444,11 @@ fn write_maps(
         (1, "ux", "shear velocity u_x", true),
         (2, "uy", "normal velocity u_y", true),
     ] {
-        // relax fields are time-major; the grid wants values[j * nt + i].
-        let mut values = vec![0.0; n * nt];
-        for i in 0..nt {
-            for j in 0..n {
-                values[j * nt + i] = res.fields[f][i * n + j];
-            }
+        let mut g = spacetime::grid(&t, &y, &res.fields[f])?;
+        for ti in g.t.iter_mut() {
+            *ti += t_dem; // the DEM's clock, as on its maps
         }
-        let g = spacetime::Grid {
-            t: res.t.iter().map(|t| t + t_dem).collect(),
-            y: res.y.clone(),
-            values,
-        }
-        .coarsen(600);
+        let g = g.coarsen(600);
         let range = dem.map(|d| compare::joint_range(&g, d, f));
         spacetime::write_svg_scaled(
             &out.file(&format!("spacetime-{name}.svg"))?,
