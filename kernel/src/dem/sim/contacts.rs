@@ -8,7 +8,7 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
     /// first step), with the contact law evaluated at the current state: the current overlap and
     /// relative velocity, the stored tangential displacement and no time step, i.e. the
     /// instantaneous forces F_n = k_n delta - eta_n v_n and F_t = -k_t u_t - eta_t v_t, Coulomb
-    /// limited (module [`contact`](super::contact)). Pairs come in list order; j is a wall disc
+    /// limited (module [`contact`](crate::dem::contact)). Pairs come in list order; j is a wall disc
     /// when `j >= ` the particle count.
     pub fn for_each_contact(&self, mut visit: impl FnMut(&PairContact<R>)) {
         if !self.clock.list_valid {

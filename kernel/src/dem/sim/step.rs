@@ -50,7 +50,7 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
         out
     }
 
-    /// The parallel counterpart of `run_sweep` (module [`parallel`](super::parallel)).
+    /// The parallel counterpart of `run_sweep` (module [`parallel`](crate::dem::parallel)).
     fn run_parallel_sweep<U: Update<R> + Send, E: Executor>(
         &mut self,
         par: &mut Parallel<'_, R>,
@@ -216,7 +216,7 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
     }
 
     /// [`step`](Self::step) with the force computation split into jobs that `exec` may run on
-    /// several threads (module [`parallel`](super::parallel)). The result is bit-identical to
+    /// several threads (module [`parallel`](crate::dem::parallel)). The result is bit-identical to
     /// `step` for any executor and job count. `par` must serve this simulation only.
     pub fn step_parallel<E: Executor>(
         &mut self,
