@@ -6,10 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-want="$(awk '/fn frictional_ab2_walls/ {f = 1} f && /0x[0-9a-f_]+/ {
-  match($0, /0x[0-9a-f_]+/); s = substr($0, RSTART, RLENGTH); gsub(/_/, "", s); print s; exit }' \
-  tests/golden.rs)"
-[ -n "$want" ] || { echo "capi/run.sh: no golden hash for frictional_ab2_walls in tests/golden.rs"; exit 1; }
+want="$(tests/golden-hash.sh frictional_ab2_walls)"
 
 cargo build --release -p granshear-capi
 target_dir="$(cargo metadata --format-version 1 --no-deps | sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')"

@@ -1,84 +1,69 @@
 //! Golden outputs: the state of small seeded scenes after a fixed number of steps, hashed over
 //! the bits of every position, velocity, spin and wall, is pinned here. CI runs this file in
-//! debug and in release: the hashes must agree, and must not change unless the physics or the
-//! summation order changes deliberately. If it does, rerun with `--nocapture`, check the change
-//! is intended, and replace the constant with the printed hash (say why in the commit).
+//! debug and in release, and cross-compiled for aarch64 under qemu-user: the hashes must agree,
+//! and must not change unless the physics or the summation order changes deliberately. If it
+//! does, rerun with `--nocapture`, check the change is intended, and replace the constant with
+//! the printed hash (say why in the commit).
+//!
+//! The scenes are in `golden/scenes.rs`, shared with the wasm build (`web/`). Scripts read the
+//! pinned constants from this file by test name (`tests/golden-hash.sh`), so keep each hash
+//! literal in its test function.
 
-use granshear_kernel::dem::observe::state_hash;
-use granshear_kernel::dem::{Boundary, Frictional, Integrator, Model, Scene, Sim, Smooth};
-use granshear_kernel::rng::Rng;
-use granshear_tests::storage_for;
+#[allow(dead_code)] // Case::ALL is for the wasm build
+#[path = "golden/scenes.rs"]
+mod scenes;
 
-/// 300 discs in a 50 x 50 shear cell (area fraction 0.094, the thesis's parameters), seed 2006,
-/// temperature 1, 2,000 steps of t_c/50.
-fn golden_hash<M: Model>(integrator: Integrator, lees_edwards: bool) -> u64 {
-    let mut scene = Scene::<f64>::thesis();
-    scene.particles = 300;
-    scene.width = 50.0;
-    scene.height = 50.0;
-    scene.integrator = integrator;
-    if lees_edwards {
-        scene.boundary = Boundary::LeesEdwards { speed: 1.0 };
-    }
-    let mut st = storage_for::<M>(&scene, 16);
-    let mut sim = Sim::<f64, M>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
-    sim.randomize(&mut Rng::new(2006), 1.0).unwrap();
-    sim.run(2000).unwrap();
-    let h = state_hash(&sim);
-    println!(
-        "{} {integrator:?} lees_edwards={lees_edwards}: {h:#018x}",
-        M::NAME
-    );
+use scenes::Case;
+
+/// Runs `case` in buffers of the size it needs and prints its hash.
+fn golden_hash(case: Case) -> u64 {
+    let size = scenes::storage(case);
+    let mut reals = vec![0.0; size.reals];
+    let mut indices = vec![0; size.indices];
+    let h = scenes::run(case, &mut reals, &mut indices)
+        .unwrap_or_else(|e| panic!("{}: {e:?}", case.name()));
+    println!("{}: {h:#018x}", case.name());
     h
 }
 
+/// 300 discs in a 50 x 50 shear cell (area fraction 0.094, the thesis's parameters), seed 2006,
+/// temperature 1, 2,000 steps of t_c/50.
 #[test]
 fn frictional_ab2_walls() {
-    assert_eq!(
-        golden_hash::<Frictional>(Integrator::AdamsBashforth2, false),
-        0x7094_9f24_47ec_c71a
-    );
+    assert_eq!(golden_hash(Case::FrictionalAb2Walls), 0x7094_9f24_47ec_c71a);
 }
 
 #[test]
 fn frictional_vv_lees_edwards() {
     assert_eq!(
-        golden_hash::<Frictional>(Integrator::VelocityVerlet, true),
+        golden_hash(Case::FrictionalVvLeesEdwards),
         0x8d84_ea2b_a684_4bdd
     );
 }
 
 #[test]
 fn smooth_ab2_walls() {
+    assert_eq!(golden_hash(Case::SmoothAb2Walls), 0x5506_18c9_ddce_8e18);
+}
+
+/// Seven discs in a compressed hexagonal patch, 300 steps: pins the summation order of a disc's
+/// several contacts.
+#[test]
+fn frictional_ab2_compressed_patch() {
     assert_eq!(
-        golden_hash::<Smooth>(Integrator::AdamsBashforth2, false),
-        0x5506_18c9_ddce_8e18
+        golden_hash(Case::FrictionalAb2CompressedPatch),
+        0x5305_05b0_2889_6b6c
     );
 }
 
-/// A compressed hexagonal patch of seven discs (centre-to-centre 0.95, so the centre disc has six
-/// contacts and the others three): the summation order of a disc's contributions (forces.rs)
-/// matters here, which the dilute scenes above never exercise, so this hash pins it too.
+/// The patch's ring, pinned as bits in `golden/scenes.rs`, is what its comment says: within a
+/// few ulp (libms differ by about one) of (10 + 0.95 cos a, 0.95 sin a), a = k pi/3.
 #[test]
-fn frictional_ab2_compressed_patch() {
-    let mut scene = Scene::<f64>::thesis();
-    scene.particles = 7;
-    scene.width = 20.0;
-    scene.height = 20.0;
-    scene.boundary = Boundary::LeesEdwards { speed: 0.0 };
-    let mut st = storage_for::<Frictional>(&scene, 16);
-    let mut sim =
-        Sim::<f64, Frictional>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
-    let mut rng = Rng::new(7);
-    let mut kick = || 0.3 * (rng.uniform::<f64>() - 0.5);
-    sim.set_particle(0, (10.0, 0.0), (kick(), kick()), kick());
-    for k in 0..6 {
+fn patch_ring_is_the_hexagon() {
+    for (k, &(x, y)) in scenes::PATCH_RING.iter().enumerate() {
         let a = std::f64::consts::FRAC_PI_3 * k as f64;
-        let pos = (10.0 + 0.95 * a.cos(), 0.95 * a.sin());
-        sim.set_particle(k + 1, pos, (kick(), kick()), kick());
+        let (x, y) = (f64::from_bits(x), f64::from_bits(y));
+        assert!((x - (10.0 + 0.95 * a.cos())).abs() < 1e-14, "disc {k}: x = {x}");
+        assert!((y - 0.95 * a.sin()).abs() < 1e-14, "disc {k}: y = {y}");
     }
-    sim.run(300).unwrap();
-    let h = state_hash(&sim);
-    println!("frictional compressed patch: {h:#018x}");
-    assert_eq!(h, 0x5305_05b0_2889_6b6c);
 }
