@@ -63,7 +63,10 @@ fn patch_ring_is_the_hexagon() {
     for (k, &(x, y)) in scenes::PATCH_RING.iter().enumerate() {
         let a = std::f64::consts::FRAC_PI_3 * k as f64;
         let (x, y) = (f64::from_bits(x), f64::from_bits(y));
-        assert!((x - (10.0 + 0.95 * a.cos())).abs() < 1e-14, "disc {k}: x = {x}");
+        assert!(
+            (x - (10.0 + 0.95 * a.cos())).abs() < 1e-14,
+            "disc {k}: x = {x}"
+        );
         assert!((y - 0.95 * a.sin()).abs() < 1e-14, "disc {k}: y = {y}");
     }
 }

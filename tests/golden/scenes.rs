@@ -120,15 +120,26 @@ pub fn start<'a, M: Model>(
     indices: &'a mut [u32],
 ) -> Result<Sim<'a, f64, M>, Failure> {
     let scene = scene(case);
+    if case != Case::FrictionalAb2CompressedPatch {
+        return start_random(&scene, reals, indices);
+    }
     let mut sim =
         Sim::<f64, M>::new(&scene, &capacity(&scene), reals, indices).map_err(Failure::Setup)?;
-    if case == Case::FrictionalAb2CompressedPatch {
-        place_patch(&mut sim);
-    } else {
-        // Seed 2006, temperature 1.
-        sim.randomize(&mut Rng::new(2006), 1.0)
-            .map_err(Failure::Init)?;
-    }
+    place_patch(&mut sim);
+    Ok(sim)
+}
+
+/// Builds a simulation of `scene` (with [`capacity`]) in the caller's buffers and draws the
+/// dilute cases' random initial state: seed 2006, temperature 1.
+pub fn start_random<'a, M: Model>(
+    scene: &Scene<f64>,
+    reals: &'a mut [f64],
+    indices: &'a mut [u32],
+) -> Result<Sim<'a, f64, M>, Failure> {
+    let mut sim =
+        Sim::<f64, M>::new(scene, &capacity(scene), reals, indices).map_err(Failure::Setup)?;
+    sim.randomize(&mut Rng::new(2006), 1.0)
+        .map_err(Failure::Init)?;
     Ok(sim)
 }
 
