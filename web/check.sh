@@ -10,10 +10,12 @@
 #
 # Both build the module first (web/build.sh). See docs/platforms.md.
 set -euo pipefail
+caller="$PWD"
 cd "$(dirname "$0")"
 mode="${1:?usage: web/check.sh node | browser [DIR]}"
 ./build.sh
 
+. ./common.sh
 pinned() { ../tests/golden-hash.sh "$1"; }
 
 case "$mode" in
@@ -42,10 +44,11 @@ node)
   exit "$status"
   ;;
 browser)
-  shot_dir="${2:-../out/web}"
+  # DIR is relative to where the script was started; the default to the repository root.
+  shot_dir="${2:-$PWD/../out/web}"
+  case "$shot_dir" in /*) ;; *) shot_dir="$caller/$shot_dir" ;; esac
   mkdir -p "$shot_dir"
-  browser="$(command -v chromium || command -v chromium-browser || true)"
-  [ -n "$browser" ] || { echo "web/check.sh: chromium not found (apt-get install -y chromium)" >&2; exit 2; }
+  find_browser
   want="$(pinned frictional_ab2_walls)"
   tmp="$(mktemp -d)"
   server=""
@@ -54,22 +57,10 @@ browser)
     rm -rf "$tmp"
   }
   trap cleanup EXIT
-  # A static file server on a free port (port 0: the system picks one; the log names it).
-  python3 -u -m http.server 0 -b 127.0.0.1 -d www >"$tmp/http.log" 2>&1 &
-  server=$!
-  port=""
-  for _ in $(seq 50); do
-    port="$(sed -n 's/.* port \([0-9]*\) .*/\1/p' "$tmp/http.log" | head -1)"
-    [ -n "$port" ] && break
-    sleep 0.1
-  done
-  [ -n "$port" ] || { echo "web/check.sh: the static file server did not start" >&2; cat "$tmp/http.log" >&2; exit 2; }
+  start_server "$tmp"
   url="http://127.0.0.1:$port/?check"
-  # A fresh profile per run; no network beyond the local server, no GPU, no sandbox (CI runs
-  # as root). Virtual time lets the page finish its frames before the DOM is dumped.
-  flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run
-    --disable-background-networking --disable-component-update --disable-sync
-    --hide-scrollbars --virtual-time-budget=5000)
+  # Virtual time lets the page finish its frames before the DOM is dumped.
+  flags=("${browser_flags[@]}" --virtual-time-budget=5000)
   timeout 120 "$browser" "${flags[@]}" --user-data-dir="$tmp/profile-dom" --dump-dom "$url" \
     >"$tmp/dom.html" 2>"$tmp/chromium.log" || {
     echo "web/check.sh: chromium failed" >&2
