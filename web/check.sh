@@ -50,14 +50,7 @@ browser)
   mkdir -p "$shot_dir"
   find_browser
   want="$(pinned frictional_ab2_walls)"
-  tmp="$(mktemp -d)"
-  server=""
-  cleanup() {
-    [ -n "$server" ] && kill "$server" 2>/dev/null || true
-    rm -rf "$tmp"
-  }
-  trap cleanup EXIT
-  start_server "$tmp"
+  serve_www
   url="http://127.0.0.1:$port/?check"
   # Virtual time lets the page finish its frames before the DOM is dumped.
   flags=("${browser_flags[@]}" --virtual-time-budget=5000)

@@ -12,18 +12,22 @@ find_browser() {
 browser_flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run
   --disable-background-networking --disable-component-update --disable-sync --hide-scrollbars)
 
-# Serves www/ on 127.0.0.1 at a port the system picks (port 0; the log names it), logging to
-# $1/http.log; sets server (its pid, to kill) and port.
-start_server() {
-  python3 -u -m http.server 0 -b 127.0.0.1 -d www >"$1/http.log" 2>&1 &
+# Makes a scratch directory (tmp) and serves www/ on 127.0.0.1 at a port the system picks
+# (port 0; the log names it); sets tmp, server (the server's pid) and port. On exit the server
+# is stopped and tmp removed.
+serve_www() {
+  tmp="$(mktemp -d)"
+  server=""
+  trap 'if [ -n "$server" ]; then kill "$server" 2>/dev/null || true; fi; rm -rf "$tmp"' EXIT
+  python3 -u -m http.server 0 -b 127.0.0.1 -d www >"$tmp/http.log" 2>&1 &
   server=$!
   port=""
   for _ in $(seq 50); do
-    port="$(sed -n 's/.* port \([0-9]*\) .*/\1/p' "$1/http.log" | head -1)"
+    port="$(sed -n 's/.* port \([0-9]*\) .*/\1/p' "$tmp/http.log" | head -1)"
     [ -n "$port" ] && return 0
     sleep 0.1
   done
   echo "web: the static file server did not start" >&2
-  cat "$1/http.log" >&2
+  cat "$tmp/http.log" >&2
   exit 2
 }

@@ -12,16 +12,9 @@ rounds="${1:-3}"
 repeats="${2:-20}"
 . ./common.sh
 find_browser
-./build.sh >/dev/null
+./build.sh >/dev/null 2>&1
 cargo build --release --locked --example speed 2>/dev/null
-tmp="$(mktemp -d)"
-server=""
-cleanup() {
-  [ -n "$server" ] && kill "$server" 2>/dev/null || true
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-start_server "$tmp"
+serve_www
 rate() { sed -n 's/.* \([0-9.e+]*\) particle-steps\/s.*/\1/p' | head -1; }
 printf '%-6s %-22s %-22s %-22s %s\n' round native node chromium "native/chromium"
 for r in $(seq "$rounds"); do

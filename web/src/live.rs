@@ -268,70 +268,46 @@ pub extern "C" fn thesis_restitution() -> f64 {
     NormalRestitution::new(c.k_n, c.eta_n, 0.5, EndOfContact::OverlapZero).map_or(0.0, |r| r.e)
 }
 
-/// Steps taken.
-#[no_mangle]
-pub extern "C" fn live_steps() -> f64 {
-    with(0.0, |l| l.clock.steps as f64)
+/// Exports a read of the live cell: `name() -> T`, `none` when no cell is built.
+macro_rules! read_export {
+    ($($(#[doc = $doc:literal])+ $name:ident -> $t:ty = $none:expr, |$l:ident| $read:expr;)+) => {
+        $(
+            $(#[doc = $doc])+
+            #[no_mangle]
+            pub extern "C" fn $name() -> $t {
+                with($none, |$l| $read)
+            }
+        )+
+    };
 }
 
-/// Simulated time.
-#[no_mangle]
-pub extern "C" fn live_time() -> f64 {
-    with(0.0, |l| l.clock.time)
-}
-
-/// The state hash (as `tests/golden.rs` computes it).
-#[no_mangle]
-pub extern "C" fn live_hash() -> u64 {
-    with(0, |l| l.view.hash)
-}
-
-/// Kinetic energy per free disc.
-#[no_mangle]
-pub extern "C" fn live_energy() -> f64 {
-    with(0.0, |l| l.view.energy)
-}
-
-/// The cell's width (periodic in x).
-#[no_mangle]
-pub extern "C" fn live_width() -> f64 {
-    with(0.0, |l| l.scene.width)
-}
-
-/// The cell's height, wall to wall (the walls sit at y = -height/2 and +height/2).
-#[no_mangle]
-pub extern "C" fn live_height() -> f64 {
-    with(0.0, |l| l.scene.height)
-}
-
-/// Free discs.
-#[no_mangle]
-pub extern "C" fn live_discs() -> u32 {
-    with(0, |l| l.scene.particles as u32)
-}
-
-/// Wall discs, both walls together.
-#[no_mangle]
-pub extern "C" fn live_wall_discs() -> u32 {
-    with(0, |l| 2 * l.scene.wall_discs() as u32)
-}
-
-/// The frame: x, y, vx per free disc, then x, y per wall disc (f64, valid until the next call
-/// that builds or runs the cell).
-#[no_mangle]
-pub extern "C" fn live_frame() -> *const f64 {
-    with(core::ptr::null(), |l| l.view.frame.as_ptr())
+read_export! {
+    /// Steps taken.
+    live_steps -> f64 = 0.0, |l| l.clock.steps as f64;
+    /// Simulated time.
+    live_time -> f64 = 0.0, |l| l.clock.time;
+    /// The state hash (as `tests/golden.rs` computes it).
+    live_hash -> u64 = 0, |l| l.view.hash;
+    /// Kinetic energy per free disc.
+    live_energy -> f64 = 0.0, |l| l.view.energy;
+    /// The cell's width (periodic in x).
+    live_width -> f64 = 0.0, |l| l.scene.width;
+    /// The cell's height, wall to wall (the walls sit at y = -height/2 and +height/2).
+    live_height -> f64 = 0.0, |l| l.scene.height;
+    /// Free discs.
+    live_discs -> u32 = 0, |l| l.scene.particles as u32;
+    /// Wall discs, both walls together.
+    live_wall_discs -> u32 = 0, |l| 2 * l.scene.wall_discs() as u32;
+    /// The frame: x, y, vx per free disc, then x, y per wall disc (f64, valid until the next
+    /// call that builds or runs the cell).
+    live_frame -> *const f64 = core::ptr::null(), |l| l.view.frame.as_ptr();
+    /// nu per slab from the lower wall up (f64, [`BINS`] values, valid until the next call
+    /// that builds or runs the cell).
+    live_nu -> *const f64 = core::ptr::null(), |l| l.view.nu.as_ptr();
 }
 
 /// Slabs of the profile.
 #[no_mangle]
 pub extern "C" fn live_bins() -> u32 {
     BINS as u32
-}
-
-/// nu per slab from the lower wall up (f64, [`BINS`] values, valid until the next call that
-/// builds or runs the cell).
-#[no_mangle]
-pub extern "C" fn live_nu() -> *const f64 {
-    with(core::ptr::null(), |l| l.view.nu.as_ptr())
 }
