@@ -30,19 +30,31 @@ let stepsPerFrame = 20;
 let computeMs = 0;
 let computeSteps = 0;
 let checked = false;
+let running = false;
 
 function showControls() {
   for (const c of Object.values(controls)) c.out.value = Number(c.input.value).toFixed(c.digits);
 }
 
+/** Shows why the cell stopped (or clears the message). */
+function fail(message) {
+  $("error").hidden = !message;
+  $("error").textContent = message ? `stopped: ${message}` : "";
+}
+
 function rebuild(toGolden) {
   golden = toGolden;
-  if (golden) {
-    for (const c of Object.values(controls)) c.input.value = String(c.golden);
-    kernel.buildGolden();
-  } else {
-    const v = (k) => Number(controls[k].input.value);
-    kernel.buildCustom(v("speed"), v("e"), v("mu"));
+  try {
+    if (golden) {
+      for (const c of Object.values(controls)) c.input.value = String(c.golden);
+      kernel.buildGolden();
+    } else {
+      const v = (k) => Number(controls[k].input.value);
+      kernel.buildCustom(v("speed"), v("e"), v("mu"));
+    }
+    fail("");
+  } catch (err) {
+    fail(err.message);
   }
   showControls();
   history = [];
@@ -167,11 +179,18 @@ function frame() {
   try {
     advance();
   } catch (err) {
-    $("error").hidden = false;
-    $("error").textContent = `stopped: ${err.message}`;
+    fail(err.message);
+    running = false;
     return;
   }
   drawCell(); drawProfile(); drawEnergy(); readout();
+  requestAnimationFrame(frame);
+}
+
+/** Starts the animation loop unless it runs. */
+function start() {
+  if (running) return;
+  running = true;
   requestAnimationFrame(frame);
 }
 
@@ -189,12 +208,14 @@ function bench(repeats) {
   $("speed").closest("table").append(row);
 }
 
-for (const c of Object.values(controls)) c.input.addEventListener("change", () => rebuild(false));
-for (const c of Object.values(controls)) c.input.addEventListener("input", showControls);
-$("golden").addEventListener("click", () => rebuild(true));
+for (const c of Object.values(controls)) {
+  c.input.addEventListener("change", () => { rebuild(false); start(); });
+  c.input.addEventListener("input", showControls);
+}
+$("golden").addEventListener("click", () => { rebuild(true); start(); });
 if (params.has("bench")) bench(Number(params.get("bench")) || 3);
 rebuild(true);
 if (params.has("check")) {
   while (!checked) advance();
 }
-frame();
+start();
