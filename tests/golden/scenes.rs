@@ -144,9 +144,9 @@ pub fn start_random<'a, M: Model>(
 }
 
 /// The patch's six outer discs: (10 + 0.95 cos a, 0.95 sin a) for a = k pi/3, k = 0..5, as the
-/// bits glibc's cos and sin gave when the hash was pinned. Written as bits because libm
-/// implementations differ in the last bit here (Rust's libm crate, which the kernel and wasm32
-/// use, rounds cos(pi/3) differently), and the hash must not depend on the platform's libm.
+/// bits glibc's cos and sin gave when the hash was pinned. Written as bits because libms differ
+/// in the last bit here (Rust's libm crate, which the kernel and wasm32 use, gives sin(2 pi/3)
+/// one ulp away from glibc), and the hash must not depend on the platform's libm.
 pub const PATCH_RING: [(u64, u64); 6] = [
     (0x4025_e666_6666_6666, 0x0000_0000_0000_0000),
     (0x4024_f333_3333_3333, 0x3fea_53c1_8fed_7c09),
