@@ -5,8 +5,8 @@
 // into the page title, which the headless-browser check (web/check.sh) reads.
 //
 // ?check steps the golden scene to CHECK_STEPS at once, in the same frame-sized chunks, before
-// the first frame (headless browsers draw few animation frames). ?bench=N first runs the golden case N times in one blocking loop and shows the best rate
-// (web/speed.sh reads it).
+// the first frame (headless browsers draw few animation frames). ?bench=N first runs the golden
+// case N times in one blocking loop and shows the best rate (web/speed.sh reads it).
 import { load } from "./kernel.js";
 import { PINNED } from "./pinned.js";
 
@@ -89,8 +89,10 @@ function advance() {
   const dt = performance.now() - t0;
   computeMs += dt;
   computeSteps += n;
-  // Aim at FRAME_BUDGET_MS of stepping per frame.
-  stepsPerFrame = Math.max(1, Math.min(2000, Math.round(stepsPerFrame * (dt > 0 ? FRAME_BUDGET_MS / dt : 2) * 0.5 + stepsPerFrame * 0.5)));
+  // Move halfway towards the step count that would take FRAME_BUDGET_MS (double if too fast to
+  // time).
+  const target = dt > 0 ? n * FRAME_BUDGET_MS / dt : 2 * n;
+  stepsPerFrame = Math.max(1, Math.min(2000, Math.round((stepsPerFrame + target) / 2)));
   if (!checked && kernel.steps() >= CHECK_STEPS) {
     checked = true;
     check();
