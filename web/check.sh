@@ -2,7 +2,8 @@
 # Checks the wasm build against the hashes tests/golden.rs pins (read from that file by
 # tests/golden-hash.sh, never copied):
 #
-#   web/check.sh node             every golden scene run in Node (web/golden.js) gives its hash
+#   web/check.sh node             every golden scene run in Node (web/golden.js) gives its hash,
+#                                 and the embedded scenes (f64 and f32) theirs
 #   web/check.sh browser [DIR]    headless Chromium loads the page (web/www/?check), which steps
 #                                 the golden scene 2,000 steps; the hash in the page title must
 #                                 be the pinned one; a screenshot goes to DIR/page.png
@@ -33,14 +34,19 @@ node)
       echo "WASM MISMATCH: $name gives $hash in Node, tests/golden.rs pins $want" >&2
       status=1
     fi
-  done <<<"$out"
+  done < <(grep '^[a-z0-9_]*: 0x' <<<"$out")
+  # The embedded scenes, f64 and f32, against embedded/src/scene.rs's pins (the module compares).
+  grep -qx 'embedded: [1-9][0-9]* checks, 0 mismatches' <<<"$out" || {
+    echo "WASM MISMATCH: the embedded scenes (embedded/src/scene.rs) do not all match" >&2
+    status=1
+  }
   # As many scenes as tests/golden.rs pins (each pinned test calls golden_hash(Case::...)).
   count="$(grep -c 'golden_hash(Case::' ../tests/golden.rs || true)"
   if [ "$n" -ne "$count" ]; then
     echo "web/check.sh: Node ran $n golden scenes, tests/golden.rs pins $count" >&2
     status=1
   fi
-  [ "$status" -eq 0 ] && echo "web/check.sh: all $n golden hashes in wasm32 (Node $(node --version)) equal tests/golden.rs's"
+  [ "$status" -eq 0 ] && echo "web/check.sh: all $n golden hashes in wasm32 (Node $(node --version)) equal tests/golden.rs's, the embedded scenes embedded/src/scene.rs's"
   exit "$status"
   ;;
 browser)

@@ -1,6 +1,8 @@
 // Runs the golden scenes of tests/golden.rs in granshear's wasm module under Node and prints
 // each state hash as tests/golden.rs does ("name: 0x..."), with the time it took and the
-// particle-steps per second. web/check.sh compares the hashes with the pinned ones.
+// particle-steps per second; web/check.sh compares the hashes with the pinned ones. Then the
+// embedded scenes (embedded/src/scene.rs, f64 and f32), which the module checks against the
+// hashes pinned there: "embedded: N checks, M mismatches".
 //
 // Usage: node web/golden.js [path/to/granshear.wasm] [repeats]
 import { readFile } from "node:fs/promises";
@@ -21,3 +23,5 @@ for (const c of kernel.goldenCases()) {
   const ms = (best * 1000).toFixed(1);
   console.log(`${c.name}: ${hash} (${ms} ms, ${rate} particle-steps/s, best of ${repeats})`);
 }
+const embedded = kernel.embeddedCheck();
+console.log(`embedded: ${embedded.checks} checks, ${embedded.mismatches} mismatches`);

@@ -28,6 +28,8 @@ export async function load(bytes) {
       }
       return out;
     },
+    /** The embedded scenes' checks against their pinned hashes: {checks, mismatches}. */
+    embeddedCheck: () => ({ checks: x.embedded_checks(), mismatches: x.embedded_mismatches() }),
     /** Runs golden case `index` and returns its state hash as hex text. */
     goldenHash: (index) => hex(x.golden_hash(index)),
     thesisRestitution: () => x.thesis_restitution(),
