@@ -1,21 +1,34 @@
 //! Tangential restitution of two-body collisions through the real DEM pipeline against
-//! `collision::tangential`: sticking (beta_0), Walton's sliding line, their crossover, disc
-//! versus sphere inertia, and the places where the DEM is not Walton's two-branch curve.
+//! `collision::reference` (the converged two-body collision of the same contact law, an
+//! independent integration with every stick/slip switch located in time) and against the closed
+//! forms of `collision::tangential` (Walton's sliding line, the sticking oscillator): the
+//! reference's own convergence and analytic limits, the DEM's error at the production step and
+//! its order, the sliding line, the crossover, disc versus sphere inertia.
 //!
-//! All at impact speed 0.01, where the turn of the line of centres is 3e-4 rad or less and the
-//! choice of frame moves beta by < 3e-4 (collision_frame.rs).
+//! At impact speed 0.01 (0.001 for the convergence order, where the turn of the line of centres,
+//! which moves beta by ~1e-4 at 0.01, is negligible).
 
 use granshear_kernel::collision::experiment::{collide, CollisionSetup, Impact, Outcome};
+use granshear_kernel::collision::reference::{reference_collision, SlidingRule};
+use granshear_kernel::collision::NormalRestitution;
 use granshear_kernel::dem::{Frictional, Integrator, NormalForce};
 
 const SPEED: f64 = 0.01;
 const BOTH: [Integrator; 2] = [Integrator::AdamsBashforth2, Integrator::VelocityVerlet];
 const FORCES: [NormalForce; 2] = [NormalForce::Linear, NormalForce::Repulsive];
+/// Impact angles from grazing to head-on, through the crossover.
+const COTS: [f64; 13] = [
+    0.1, 0.3, 0.7, 1.0, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0, 30.0, 100.0, 1000.0,
+];
 
-fn run(s: &CollisionSetup<f64>, cot: f64) -> Outcome<f64> {
+fn run_at(s: &CollisionSetup<f64>, speed: f64, cot: f64) -> Outcome<f64> {
     let size = CollisionSetup::<f64>::capacity().storage::<Frictional>();
     let (mut reals, mut indices) = (vec![0.0; size.reals], vec![0u32; size.indices]);
-    collide::<f64, Frictional>(s, &Impact::new(SPEED, cot), &mut reals, &mut indices).unwrap()
+    collide::<f64, Frictional>(s, &Impact::new(speed, cot), &mut reals, &mut indices).unwrap()
+}
+
+fn run(s: &CollisionSetup<f64>, cot: f64) -> Outcome<f64> {
+    run_at(s, SPEED, cot)
 }
 
 fn setup(integrator: Integrator, force: NormalForce, spt: f64) -> CollisionSetup<f64> {
@@ -24,46 +37,147 @@ fn setup(integrator: Integrator, force: NormalForce, spt: f64) -> CollisionSetup
     s.with_steps_per_contact(spt)
 }
 
+/// The converged beta of `s`'s law at `cot` (the reference with t_c/65536 Runge-Kutta steps:
+/// within 1e-5 of the limit, test below).
+fn converged(s: &CollisionSetup<f64>, cot: f64) -> f64 {
+    reference_collision(&s.contact, SlidingRule::Shorten, s.mass, s.inertia, cot, 65536)
+        .unwrap()
+        .beta
+}
+
 #[test]
-fn near_normal_impacts_stick_with_beta_0() {
-    // cot gamma = 1e4: the tangential force is 1e-4 of the normal one, no step slides, and
-    // beta is the sticking oscillator's beta_0 at the end of the normal contact (0.782051 for
-    // overlap zero, 0.764152 at force zero). The error is first order in dt, ~1.2-2 dt/t_c
-    // (measured 7.3e-3 at t_c/200, 3.6e-4 at t_c/3200; test below): the tangential spring
-    // force k_t u_t does not vanish when the contact ends, and the contact law's end-of-contact
-    // weighting covers only the dashpot. At t_c/3200, 1e-3 is 2.8 times the measured error.
-    for integrator in BOTH {
-        for force in FORCES {
-            let s = setup(integrator, force, 3200.0);
-            let beta_0 = s.tangential_theory().unwrap().beta_0;
-            let o = run(&s, 1e4);
-            assert_eq!(o.sliding_steps, 0, "{integrator:?} {force:?}");
+fn the_reference_converges_in_its_own_step() {
+    // Events are located to the last bits; what is left is the first-order projection of the
+    // stretch in sliding intervals: measured <= 2.1e-5 between t_c/16384 and t_c/65536, so the
+    // t_c/65536 value is within ~7e-6 of the limit (a third of that, for first order). Assert
+    // 5e-5 here, 20x below the 1e-3 the DEM is held to.
+    let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 50.0);
+    for force in FORCES {
+        let mut law = s.contact;
+        law.normal_force = force;
+        for cot in COTS {
+            let at = |n| {
+                reference_collision(&law, SlidingRule::Shorten, s.mass, s.inertia, cot, n)
+                    .unwrap()
+                    .beta
+            };
+            let (fine, finer) = (at(16384), at(65536));
             assert!(
-                (o.beta - beta_0).abs() < 1e-3,
-                "{integrator:?} {force:?}: beta {} vs beta_0 {beta_0}",
-                o.beta
+                (fine - finer).abs() < 5e-5,
+                "{force:?} cot {cot}: {fine} vs {finer}"
             );
         }
     }
 }
 
 #[test]
-fn beta_0_converges_at_first_order() {
-    // Honest order: the error halves with dt (order 0.9-1.1 measured between t_c/200 and
-    // t_c/1600), unlike e (second order). Assert 0.8 < order < 1.2 on each halving.
+fn the_reference_meets_its_analytic_limits() {
+    let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 50.0);
     for force in FORCES {
-        let errs: Vec<f64> = [200.0, 400.0, 800.0]
-            .iter()
-            .map(|&spt| {
-                let s = setup(Integrator::AdamsBashforth2, force, spt);
-                (run(&s, 1e4).beta - s.tangential_theory().unwrap().beta_0).abs()
-            })
-            .collect();
-        for w in errs.windows(2) {
-            let order = (w[0] / w[1]).log2();
-            assert!(order > 0.8 && order < 1.2, "{force:?}: {errs:?}");
+        let mut s = s;
+        s.contact.normal_force = force;
+        let th = s.tangential_theory().unwrap();
+        let normal = s.normal_theory().unwrap();
+        // Grazing: slides from touch to separation under the cap mu |F_n|, so the tangential
+        // impulse is mu times the integral of |F_n|: beta = -1 + slope_coulomb cot (exact up
+        // to the Runge-Kutta error of the normal motion, ~1e-12).
+        for cot in [0.05, 0.1, 0.2] {
+            let line = -1.0 + th.slope_coulomb * cot;
+            let b = converged(&s, cot);
+            assert!((b - line).abs() < 1e-9, "{force:?} cot {cot}: {b} vs {line}");
+        }
+        // Head-on: sticks to the force zero t_F, where the limit vanishes and the stretch is
+        // shortened to what the dashpot balances, u = -eta_t v_t / k_t; then (linear law)
+        // sticks again until the overlap closes at t_c. The repulsive law's contact ends at
+        // t_F. Closed form from the sticking oscillator x(t) (x(0) = 0, x'(0) = 1): a state
+        // (u0, v0) evolves to v(t) = -w0^2 u0 x(t) + v0 x'(t).
+        let osc = th.oscillator;
+        let t_f = normal.t_force_zero;
+        let (x_f, xd_f) = osc.state(t_f);
+        let expected = match force {
+            NormalForce::Repulsive => th.beta_force_zero,
+            _ => {
+                let u0 = -s.contact.eta_t * xd_f / s.contact.k_t;
+                assert!(u0 > 0.0 && u0 < x_f, "the dashpot balances part of the spring");
+                let (x, xd) = osc.state(normal.t_c - t_f);
+                -(-osc.w0 * osc.w0 * u0 * x + xd_f * xd)
+            }
+        };
+        let b = converged(&s, 1e6);
+        assert!(
+            (b - expected).abs() < 1e-6,
+            "{force:?}: head-on {b} vs closed form {expected}"
+        );
+        // The linear law ends below the sticking beta_0 of the thesis (3.27), which assumes
+        // no slip to the end; the repulsive law's contact ends at the force zero, where its
+        // beta_0 is taken.
+        if force == NormalForce::Linear {
+            assert!(b < th.beta_0 - 0.01, "{b} vs beta_0 {}", th.beta_0);
         }
     }
+}
+
+#[test]
+fn beta_at_the_production_step_is_the_converged_law() {
+    // dt = t_c/50, the shear cell's step: measured |beta - converged| <= 5.4e-4 over all
+    // angles, both integrators and both force laws (docs/restitution.md); the docs claim 1e-3.
+    for integrator in BOTH {
+        for force in FORCES {
+            let s = setup(integrator, force, 50.0);
+            for cot in COTS {
+                let (b, r) = (run(&s, cot).beta, converged(&s, cot));
+                assert!(
+                    (b - r).abs() < 1e-3,
+                    "{integrator:?} {force:?} cot {cot}: DEM {b} vs converged {r}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn beta_converges_at_second_order() {
+    // The error against the converged law from t_c/25 to t_c/100 (two halvings): measured
+    // factors 7.8-17.7 at speed 0.001 for cot 2-1000; second order gives 16, first order 4.
+    // Assert > 6 (order > 1.3).
+    let coarse = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 25.0);
+    let fine = coarse.with_steps_per_contact(100.0);
+    for cot in [2.0, 3.0, 5.0, 10.0, 30.0, 100.0, 1000.0] {
+        let r = converged(&coarse, cot);
+        let e_coarse = (run_at(&coarse, 0.001, cot).beta - r).abs();
+        let e_fine = (run_at(&fine, 0.001, cot).beta - r).abs();
+        assert!(
+            e_coarse > 6.0 * e_fine,
+            "cot {cot}: error {e_coarse:e} at t_c/25, {e_fine:e} at t_c/100"
+        );
+    }
+}
+
+#[test]
+fn the_truncation_rule_has_no_clean_limit_near_the_crossover() {
+    // Why granshear shortens the stretch instead of truncating the spring alone to the limit
+    // (docs/restitution.md): the truncation cuts the stretch in finite jumps whenever spring and
+    // dashpot oppose at the limit, and near the crossover those jumps chatter, so its beta
+    // wanders as the step is refined, while the shortening rule's settles.
+    let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 50.0);
+    let at = |rule, cot, n| {
+        reference_collision(&s.contact, rule, s.mass, s.inertia, cot, n)
+            .unwrap()
+            .beta
+    };
+    let mut wander = (0.0f64, 0.0f64);
+    for cot in [1.1, 1.2, 1.3] {
+        for rule in [SlidingRule::Truncate, SlidingRule::Shorten] {
+            let w = (at(rule, cot, 16384) - at(rule, cot, 65536)).abs();
+            if rule == SlidingRule::Truncate {
+                wander.0 = wander.0.max(w);
+            } else {
+                wander.1 = wander.1.max(w);
+            }
+        }
+    }
+    // Measured: truncation 2.5e-4-8.5e-4, shortening <= 3e-6.
+    assert!(wander.0 > 1e-4 && wander.1 < 2e-5, "{wander:?}");
 }
 
 #[test]
@@ -100,14 +214,14 @@ fn grazing_impacts_slide_on_walton_line() {
 }
 
 #[test]
-fn measured_branches_cross_at_gamma_0() {
-    // The measured crossover: where the sliding line fitted to the DEM (1 + beta = s cot
-    // gamma, least squares over cot <= 0.5) meets the DEM's sticking plateau (beta at cot =
-    // 1e4). Measured 1.5702, 0.3% from the analytic cot gamma_0 = (1 + beta_0)/(mu (1 + e) A) =
-    // 1.5753; assert 2% (the
-    // plateau's first-order dt error, 1.4e-3 at t_c/800, moves it by 0.1%; the Coulomb slope
-    // by 0.3%).
-    let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 800.0);
+fn measured_branches_cross_where_the_converged_ones_do() {
+    // The crossover of the DEM's two branches: the sliding line fitted to it (1 + beta = s cot
+    // gamma, least squares over cot <= 0.5) against its head-on plateau (beta at cot = 1e4),
+    // beside the same construction from the converged law's analytic branches: Coulomb's slope
+    // mu (1 + 2 e_F - e) A and the head-on limit (the thesis's gamma_0 uses beta_0 instead,
+    // which this law never reaches). Assert 1%: the DEM's branches are within 1e-3 of the
+    // converged ones at t_c/50 (test above), which moves the crossing by < 0.1%.
+    let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 50.0);
     let th = s.tangential_theory().unwrap();
     let cots = [0.05, 0.1, 0.2, 0.3, 0.5];
     let (mut sxy, mut sxx) = (0.0, 0.0);
@@ -116,33 +230,25 @@ fn measured_branches_cross_at_gamma_0() {
         sxy += c * (1.0 + b);
         sxx += c * c;
     }
-    let slope = sxy / sxx;
-    let plateau = run(&s, 1e4).beta;
-    let crossing = (1.0 + plateau) / slope;
-    let rel = crossing / th.cot_gamma_0 - 1.0;
+    let crossing = (1.0 + run(&s, 1e4).beta) / (sxy / sxx);
+    let expected = (1.0 + converged(&s, 1e6)) / th.slope_coulomb;
     assert!(
-        rel.abs() < 0.02,
-        "measured {crossing} vs {}",
-        th.cot_gamma_0
+        (crossing / expected - 1.0).abs() < 0.01,
+        "measured {crossing} vs {expected}"
     );
-    let gamma = (1.0f64).atan2(crossing);
-    assert!((gamma / th.gamma_0 - 1.0).abs() < 0.02);
 }
 
 #[test]
 fn near_the_crossover_the_dem_stays_below_walton_and_never_creates_energy() {
-    // Characterisation of the DEM curve between the branches, for the thesis's law at t_c/400
-    // (docs/restitution.md has the plot and the explanation). If this fails, the contact law
-    // changed: update the docs.
-    // Up to cot = eta_t/(mu eta_n) = 2.5 the dashpot alone, -eta_t v_t, exceeds the Coulomb cap
-    // mu eta_n |v_n| at touch, so the contact slides from its first step. The stored spring is
-    // then only ever truncated to the Coulomb limit, never lengthened (it once was set to carry
-    // the whole Coulomb force, which stored energy never received and gave beta up to 1.38 here;
-    // any beta > 1 creates energy: for equal discs the tangential kinetic energy
-    // (M/2) g_t^2 + I w^2 after an impulse J is back at its initial value exactly at beta = 1,
-    // A = 3). Partial slip pulls beta below Walton's two branches around the crossover, and
-    // where a step near the end of contact slides (|F_n| -> 0 as the force changes sign) the
-    // spring is truncated towards 0, which lowers beta below beta_0 at large cot gamma.
+    // The DEM curve between the branches, for the thesis's law at t_c/400 (docs/restitution.md
+    // has the plot and the explanation). Up to cot = eta_t/(mu eta_n) = 2.5 the dashpot alone,
+    // -eta_t v_t, exceeds the Coulomb cap mu eta_n |v_n| at touch, so the contact slides from
+    // touch. The stretch is only ever shortened, never lengthened (it once was set to carry the
+    // whole Coulomb force, which stored energy never received and gave beta up to 1.38 here; any
+    // beta > 1 creates energy: for equal discs the tangential kinetic energy (M/2) g_t^2 + I w^2
+    // after an impulse J is back at its initial value exactly at beta = 1, A = 3). Partial slip
+    // pulls beta below Walton's two branches around the crossover, and the cut of the stretch
+    // where F_n passes through zero lowers it below beta_0 at large cot gamma.
     let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 400.0);
     let th = s.tangential_theory().unwrap();
     for cot in [0.5, 1.0, 1.4, 1.6, 2.0, 2.45, 3.0, 5.0, 10.0, 30.0] {

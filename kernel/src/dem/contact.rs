@@ -19,12 +19,9 @@
 //! F_i = F_n n + F_t t,   torque on i and on j: -(sigma/2) F_t   (2.9)-(2.10), (2.36)
 //! ```
 //!
-//! When sliding, F_t = -+mu |F_n| and the stored spring is truncated to the Coulomb limit,
-//! k_t |u_t| <= mu |F_n| (Cundall-Strack; the thesis does not spell it out, SPEC 1). A spring
-//! shorter than that is kept as it is, never lengthened: setting it to carry the whole Coulomb
-//! force (u_t = -F_t / k_t) would store energy the contact never received when the dashpot
-//! alone exceeds the limit, and gives tangential restitutions beta > 1 (found by the restitution
-//! experiment, docs/restitution.md).
+//! The tangential part (the spring's stretch, Coulomb sliding and the step in which F_n passes
+//! through zero) is in [`friction`](super::friction). The stored history u_t is the stretch at
+//! the end of the step's window, half a step after the evaluation.
 //!
 //! ## The step in which a contact begins or ends
 //!
@@ -55,6 +52,7 @@
 //! non-touching pairs return `None`; non-finite input gives non-finite output but no panic.
 //! [`contact_checked`] adds input and output checks and returns a typed error instead.
 
+use super::friction::{tangential, Tangential, Window};
 use super::model::Model;
 use super::params::ContactLaw;
 use crate::Real;
@@ -133,16 +131,18 @@ pub fn contact<R: Real, M: Model>(
     let window = v_n.abs() * dt;
     // `<=`: a pair that touched exactly at the previous step (overlap 0 there, not a contact)
     // has s = 1 here and must carry that step's half window too.
-    let (w, first_fraction, w_spring) = if overlap <= window {
+    let h = dt * R::HALF;
+    // The dashpot weight w and the part [a, b] of the window the contact occupies.
+    let (w, win) = if overlap <= window {
         let s = overlap / window;
         let w = R::HALF + s;
         if v_n < R::ZERO {
-            (w, s, R::ONE)
+            (w, Window { a: -s * dt, b: h })
         } else {
-            (w, R::ONE, w)
+            (w, Window { a: -h, b: s * dt })
         }
     } else {
-        (R::ONE, R::ONE, R::ONE)
+        (R::ONE, Window { a: -h, b: h })
     };
     let f_n = (p.k_n * overlap - w * p.eta_n * v_n).max(law.force_floor);
     if !M::ROTATION {
@@ -157,21 +157,12 @@ pub fn contact<R: Real, M: Model>(
     let (tx, ty) = (-ny, nx);
     let half_d = p.diameter * R::HALF;
     let v_t = k.dvx * tx + k.dvy * ty - half_d * k.spin_sum;
-    let mut u = u_t + v_t * dt * first_fraction;
-    let mut f_t = -w_spring * p.k_t * u - w * p.eta_t * v_t;
-    let limit = p.mu * f_n.abs();
-    let sliding = f_t.abs() > limit;
-    if sliding {
-        f_t = if f_t > R::ZERO { limit } else { -limit };
-        // Truncate the spring to the Coulomb limit; never lengthen it (that would store
-        // energy the contact never received).
-        if p.k_t > R::ZERO {
-            let cap = limit / p.k_t;
-            u = u.max(-cap).min(cap);
-        } else {
-            u = R::ZERO;
-        }
-    }
+    let physical = p.k_n * overlap - p.eta_n * v_n;
+    let Tangential {
+        f_t,
+        u_t: u,
+        sliding,
+    } = tangential(p, &win, v_t, physical, v_n, u_t, dt);
     Some(ContactForce {
         fx: f_n * nx + f_t * tx,
         fy: f_n * ny + f_t * ty,
@@ -269,8 +260,8 @@ mod tests {
 
     #[test]
     fn friction_opposes_slip_and_obeys_coulomb() {
-        // Pure tangential slip v_t = +10 at overlap 0.01: the trial force -k_t v_t dt - eta_t v_t
-        // = -15 exceeds mu F_n = 6, so the force must be -6 along t.
+        // Pure tangential slip v_t = +10 at overlap 0.01: the trial force -k_t v_t dt/2 -
+        // eta_t v_t = -18.75 exceeds mu F_n = 6, so the force must be -6 along t.
         let k = PairKinematics {
             dx: 0.99,
             dvy: 10.0,
@@ -279,8 +270,9 @@ mod tests {
         let c = contact::<f64, Frictional>(&law(), &k, 0.0, 1e-3).unwrap();
         assert!(c.sliding);
         assert!((c.f_t + 0.2 * c.f_n).abs() < 1e-12, "{c:?}");
-        // The truncated spring carries the whole Coulomb force.
-        assert!((-750.0 * c.u_t - c.f_t).abs() < 1e-12);
+        // The dashpot alone (-15) exceeds the limit: the stretch is cut to zero (the rule never
+        // reverses it to make spring plus dashpot equal the limit).
+        assert_eq!(c.u_t, 0.0);
     }
 
     #[test]

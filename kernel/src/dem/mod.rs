@@ -5,6 +5,7 @@ mod cells;
 pub mod contact;
 pub mod contacts;
 pub mod error;
+pub mod friction;
 mod forces;
 pub mod integrate;
 pub mod model;

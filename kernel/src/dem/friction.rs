@@ -1,0 +1,280 @@
+//! The tangential force of a contact over one time step: spring, dashpot and Coulomb sliding
+//! (thesis (2.6)), integrated exactly over the step for a normal force and a tangential
+//! velocity taken linear and constant within it.
+//!
+//! Conventions as in [`contact`](super::contact): v_t is the contact point's relative
+//! tangential velocity, u_t the spring's stretch, the trial force is T = -k_t u_t - eta_t v_t,
+//! and |F_t| <= L = mu |F_n| (mu max(F_n, 0) for the repulsive law).
+//!
+//! ## The sliding rule
+//!
+//! While |T| <= L the contact sticks, F_t = T and u_t' = v_t. Beyond, it slides, F_t = L sign(T),
+//! and the stretch is *shortened* just enough that spring plus dashpot equal the sliding force
+//! (T = F_t), but never lengthened and never reversed. In continuous time this is the stretch
+//! moving with u_t' = v_t inside the interval
+//!
+//! ```text
+//! B- <= u_t <= B+,   B+ = max(0, (L - eta_t v_t)/k_t),   B- = min(0, (-L - eta_t v_t)/k_t)
+//! ```
+//!
+//! and carried along by its ends where they push (a sweeping process: continuous in time, with
+//! a limit as dt -> 0). The thesis does not spell out a rule (SPEC 1). Two common ones were
+//! measured against this one with the converged two-body collision
+//! ([`reference`](crate::collision::reference), docs/restitution.md):
+//! - truncating the spring alone to the limit, k_t |u_t| <= L (Cundall-Strack): it cuts the
+//!   stretch in finite jumps whenever the spring and the dashpot oppose at the limit, and near
+//!   the stick/slip crossover (cot gamma 1-1.3) those jumps chatter, so beta has no clean limit
+//!   in dt (it wanders by ~1e-3 as the step is refined);
+//! - rescaling the stretch so that spring plus dashpot equal the limit whatever its sign or
+//!   length (LAMMPS `hooke/history`): identical to this rule except where it lengthens or
+//!   reverses the spring, which stores energy the contact never received (beta > 1 is possible).
+//!
+//! ## The step
+//!
+//! A step's force stands for a window of width dt around its evaluation time t_n (both
+//! integrators accumulate impulses as dt times the force). The contact occupies [a, b] of it, in
+//! tau = t - t_n: the whole window [-dt/2, dt/2], or from the touch (first step) or to the
+//! separation (last step), as the contact law estimates them. The history stores u_t at the
+//! window's end, t_n + dt/2, which is where the next window begins. Within the window
+//!
+//! ```text
+//! F_n(tau) = F_n(t_n) - k_n v_n tau     (the overlap's rate; the dashpot's change is neglected,
+//!                                        exact at F_n = 0, where the normal acceleration vanishes)
+//! v_t      = constant
+//! ```
+//!
+//! so L, B+ and B- are piecewise linear (kinks where F_n = 0 and where L = |eta_t v_t|), the
+//! stretch is piecewise linear (kinks where it meets an end of its interval), and the step's
+//! force is the exact mean of clamp(T, -L, L) over the window. A step that sticks throughout
+//! (checked at the window's ends, which suffices for linear functions) takes the fast path:
+//! F_t = T at the midpoint of [a, b], times (b - a)/dt.
+//!
+//! This makes every stick/slip switch, and the zero of F_n near the end of the contact (where L
+//! vanishes and the stretch is cut whatever the impact angle), fall where it falls within the
+//! step instead of on the step's grid: the tangential restitution at dt = t_c/50 is within
+//! 1e-3 of the converged value (tests/collision_tangential.rs).
+
+use super::params::{ContactParams, NormalForce};
+use crate::Real;
+
+/// The tangential part of a contact's force over one step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Tangential<R> {
+    /// F_t along t: the window mean.
+    pub f_t: R,
+    /// The stretch to store: u_t at the end of the step's window.
+    pub u_t: R,
+    /// Whether the Coulomb limit was reached within the window.
+    pub sliding: bool,
+}
+
+/// The part [a, b] of the step's window [-dt/2, dt/2] (in time from the evaluation) the
+/// contact occupies.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Window<R> {
+    /// Start: -dt/2, or the touch in the first step.
+    pub a: R,
+    /// End: dt/2, or the separation in the last step.
+    pub b: R,
+}
+
+/// The normal force over the window: F_n(tau) = f0 + rate tau, limited by the law.
+#[derive(Clone, Copy, Debug)]
+struct Limit<R> {
+    f0: R,
+    rate: R,
+    mu: R,
+    repulsive: bool,
+}
+
+impl<R: Real> Limit<R> {
+    fn at(&self, tau: R) -> R {
+        let f = self.f0 + self.rate * tau;
+        self.mu * if self.repulsive { f.max(R::ZERO) } else { f.abs() }
+    }
+
+    /// Where F_n = `level` (one of the kinks), if the rate is not zero.
+    fn time_of(&self, level: R) -> R {
+        if self.rate != R::ZERO {
+            (level - self.f0) / self.rate
+        } else {
+            R::MAX
+        }
+    }
+}
+
+/// The tangential force (module docs) for relative tangential velocity `v_t`, the physical
+/// normal force at the evaluation `f_n0` (unclamped: k_n delta - eta_n v_n), the normal
+/// velocity `v_n`, the stored stretch `u_t`, the window `win` and the step `dt`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn tangential<R: Real>(
+    p: &ContactParams<R>,
+    win: &Window<R>,
+    v_t: R,
+    f_n0: R,
+    v_n: R,
+    u_t: R,
+    dt: R,
+) -> Tangential<R> {
+    let limit = Limit {
+        f0: f_n0,
+        rate: -p.k_n * v_n,
+        mu: p.mu,
+        repulsive: p.normal_force == NormalForce::Repulsive,
+    };
+    let d = p.eta_t * v_t;
+    let (a, b) = (win.a, win.b);
+    let h = dt * R::HALF;
+    if !(b > a && dt > R::ZERO && p.k_t > R::ZERO) {
+        // No window (an instantaneous evaluation) or no spring: the force at t_n.
+        let trial = -p.k_t * u_t - d;
+        let l = limit.at(R::ZERO);
+        let f_t = trial.max(-l).min(l);
+        let u = if p.k_t > R::ZERO { u_t } else { R::ZERO };
+        return Tangential {
+            f_t,
+            u_t: u,
+            sliding: f_t != trial,
+        };
+    }
+    let stretch_end = u_t + v_t * (b - a);
+    let inside = |u: R, tau: R| (-p.k_t * u - d).abs() <= limit.at(tau);
+    let same_side = (limit.f0 + limit.rate * a > R::ZERO) == (limit.f0 + limit.rate * b > R::ZERO);
+    if same_side && inside(u_t, a) && inside(stretch_end, b) {
+        // Sticks throughout (linear functions inside at both ends stay inside).
+        let mid = u_t + v_t * (b - a) * R::HALF;
+        return Tangential {
+            f_t: (-p.k_t * mid - d) * ((b - a) / dt),
+            u_t: u_t + v_t * (h - a),
+            sliding: false,
+        };
+    }
+    sweep(p.k_t, d, v_t, &limit, a, b, h, u_t, dt)
+}
+
+/// The general path: the stretch swept through the window piece by piece (module docs).
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn sweep<R: Real>(
+    k: R,
+    d: R,
+    v: R,
+    limit: &Limit<R>,
+    a: R,
+    b: R,
+    h: R,
+    u_start: R,
+    dt: R,
+) -> Tangential<R> {
+    // The kinks of L and of B+-: F_n = 0 and L = |d| (F_n = +-|d|/mu).
+    let level = if limit.mu > R::ZERO {
+        d.abs() / limit.mu
+    } else {
+        R::MAX
+    };
+    let inner = |t: R| t.max(a).min(b);
+    let (c1, c2, c3) = sort3(
+        inner(limit.time_of(R::ZERO)),
+        inner(limit.time_of(level)),
+        inner(limit.time_of(-level)),
+    );
+    let upper = |tau: R| ((limit.at(tau) - d) / k).max(R::ZERO);
+    let lower = |tau: R| ((-limit.at(tau) - d) / k).min(R::ZERO);
+    let mut u = u_start;
+    let (mut clamped, mut free) = (R::ZERO, R::ZERO);
+    // Whether the stretch was carried by an end of its interval at some point (sliding with
+    // the trial force at the limit).
+    let mut carried = false;
+    for (from, to) in [(a, c1), (c1, c2), (c2, c3), (c3, b)] {
+        let len = to - from;
+        if !(len > R::ZERO) {
+            continue;
+        }
+        let (up0, up1, lo0, lo1) = (upper(from), upper(to), lower(from), lower(to));
+        let cut = u.max(lo0).min(up0);
+        carried |= cut != u;
+        u = cut;
+        let (s_up, s_lo) = ((up1 - up0) / len, (lo1 - lo0) / len);
+        // Free until the stretch meets an end of its interval, then carried by it.
+        let t_up = if v > s_up { (up0 - u) / (v - s_up) } else { R::MAX };
+        let t_lo = if v < s_lo { (u - lo0) / (s_lo - v) } else { R::MAX };
+        let hit = t_up.min(t_lo).max(R::ZERO).min(len);
+        carried |= hit < len;
+        let u_hit = u + v * hit;
+        let u_to = if hit < len {
+            if t_up <= t_lo {
+                up1
+            } else {
+                lo1
+            }
+        } else {
+            u_hit
+        };
+        let (l0, l1) = (limit.at(from), limit.at(to));
+        let l_hit = l0 + (l1 - l0) * (hit / len);
+        for (u0, u1, q0, q1, span) in [(u, u_hit, l0, l_hit, hit), (u_hit, u_to, l_hit, l1, len - hit)] {
+            let piece = Linear {
+                p0: -k * u0 - d,
+                p1: -k * u1 - d,
+                q0,
+                q1,
+            };
+            clamped += piece.clamped_integral(span);
+            free += piece.integral(span);
+        }
+        u = u_to;
+    }
+    Tangential {
+        f_t: clamped / dt,
+        u_t: u + v * (h - b),
+        sliding: carried || clamped != free,
+    }
+}
+
+/// Three numbers in increasing order.
+#[inline(always)]
+fn sort3<R: Real>(x: R, y: R, z: R) -> (R, R, R) {
+    let (lo, hi) = (x.min(y), x.max(y));
+    (lo.min(z), lo.max(z).min(hi), hi.max(z))
+}
+
+/// A trial force p and a limit q >= 0, both linear over an interval (values at its ends).
+struct Linear<R> {
+    p0: R,
+    p1: R,
+    q0: R,
+    q1: R,
+}
+
+impl<R: Real> Linear<R> {
+    /// The integral of p over the interval of length `len`.
+    fn integral(&self, len: R) -> R {
+        (self.p0 + self.p1) * R::HALF * len
+    }
+
+    /// The integral of p clamped to [-q, q] over the interval of length `len`: exact, by
+    /// splitting where p crosses q or -q (the clamp is linear between those points).
+    fn clamped_integral(&self, len: R) -> R {
+        let at = |x: R| {
+            let (p, q) = (
+                self.p0 + (self.p1 - self.p0) * x,
+                self.q0 + (self.q1 - self.q0) * x,
+            );
+            p.max(-q).min(q)
+        };
+        // Where p - q and p + q change sign, as fractions of the interval.
+        let cross = |d0: R, d1: R| {
+            if (d0 < R::ZERO) != (d1 < R::ZERO) && d0 != d1 {
+                (d0 / (d0 - d1)).max(R::ZERO).min(R::ONE)
+            } else {
+                R::ONE
+            }
+        };
+        let x = cross(self.p0 - self.q0, self.p1 - self.q1);
+        let y = cross(self.p0 + self.q0, self.p1 + self.q1);
+        let (x1, x2) = (x.min(y), x.max(y));
+        let piece = |from: R, to: R| (at(from) + at(to)) * R::HALF * (to - from);
+        (piece(R::ZERO, x1) + piece(x1, x2) + piece(x2, R::ONE)) * len
+    }
+}
