@@ -25,11 +25,6 @@
 //! ([`safe_bound`]). For a touching pair (`Some`), with E the precision's machine epsilon:
 //!
 //! - finite forces, torque and history; 0 <= overlap <= sigma and overlap = sigma - |d|;
-//! - Coulomb, `|F_t| <= mu |F_n|`, exactly: the kernel clamps against the rounded product
-//!   `mu * |F_n|` and the checker compares with the same rounded product, so no tolerance is
-//!   needed (relative to the real-number product the bound holds within half an ulp); sliding
-//!   means equality, the spring truncated to the limit, |k_t u_t| <= |F_t| (to 3 E), and never
-//!   lengthened beyond the trial stretch (|u_old| + |v| dt, |v| >= |v_t|);
 //! - F = F_n n + F_t t with n = d/|d| and t = n turned by +90 degrees, orthonormal: the force's
 //!   projections on the checker's own unit vectors equal F_n and F_t to 6 E (|F_n| + |F_t|) (the
 //!   kernel's n is within about 2 E of unit length, the checker's too); torque = -(sigma/2) F_t
@@ -42,10 +37,13 @@
 //!   (4 E (|k_n delta| + |F_n| + 1.5 eta_n |dv|) + 4 D (1 + |dv| + eta_n)) |dv|: the rounding
 //!   of the subtraction F_n - k_n delta and of v_n, and the absolute error D (the smallest
 //!   subnormal) of a subnormal w eta_n (times |dv|) or v_n (times eta_n);
-//! - sticking: the tangential dashpot's rate (F_t + w_s k_t u_t) v_t = -w eta_t v_t^2 <= 0 (w_s
-//!   the spring's weight: w within a step of separation, else 1), its
-//!   magnitude in [1/2, 3/2] eta_t |v_t|, and the history moved by v_t dt times a fraction in
-//!   [0, 1]; a fresh contact (u_t = 0) opposes the slip, F_t v_t <= 0;
+//! - the tangential force (dem::friction: the window mean of the Coulomb-clamped trial force):
+//!   Coulomb over the window, |F_t| <= 3/2 mu (|k_n delta| + eta_n |v| + k_n |v| dt) (the part of
+//!   the window in contact is at most 3/2 dt, and F_n moves by at most k_n |v_n| dt in it); at
+//!   most spring plus dashpot, |F_t| <= 3/2 (k_t (|u_old| + 3/2 |v| dt) + eta_t |v|); the stretch
+//!   never grows beyond free motion, |u_t| <= |u_old| + 3/2 |v| dt (sliding only shortens it);
+//!   sticking moves it by v_t times a fraction in [0, 3/2] of dt; a fresh contact (u_t = 0)
+//!   opposes the slip, F_t v_t <= 0 (|v| >= |v_t|, |v_n| from the checker's own kinematics);
 //! - repulsive law: F_n >= 0; smooth model: no tangential force, no torque, no history;
 //! - a non-touching pair returns `None`, and (where sigma^2 and |d|^2 are representable) an
 //!   overlapping one returns `Some`.
@@ -392,17 +390,16 @@ pub fn decode(bytes: &[u8]) -> Case {
     Case::from_values(precision, model, normal_force, v)
 }
 
-/// The magnitude below which no finite input can overflow the law: 1e75 for `f64`, 1e9 for
+/// The magnitude below which no finite input can overflow the law: 1e60 for `f64`, 1e7 for
 /// `f32`. All inputs (parameters included) at most this large, and k_t zero or at least its
-/// inverse, keep every output below about 3.2 B^4 < MAX: the deepest products are the torque
-/// (sigma/2) mu (k_n delta + 1.5 eta_n v_n) and the trial tangential force k_t (u_t + v_t dt)
-/// with v_t ~ (sigma/2) omega, each of four inputs, and the truncated spring
-/// u_t = mu |F_n| / k_t (three inputs over k_t). The brief's 1e100 cannot work: at
-/// sigma = mu = k_n = v = 1e100 the true torque is 1e400, beyond f64.
+/// inverse, keep every output below about 100 B^5 < MAX: the deepest product is the torque
+/// (sigma/2) F_t with F_t up to the Coulomb limit across the step's window,
+/// mu (k_n delta + eta_n v_n + k_n v_n dt) (five inputs: the tangential force is the window's
+/// mean, and F_n moves by k_n v_n dt within it). At 1e100 the true torque is 1e500, beyond f64.
 pub fn safe_bound(precision: Precision) -> f64 {
     match precision {
-        Precision::F64 => 1e75,
-        Precision::F32 => 1e9,
+        Precision::F64 => 1e60,
+        Precision::F32 => 1e7,
     }
 }
 
@@ -663,13 +660,6 @@ fn check_force<R: Real, M: Model>(
         d - g.r
     );
 
-    // Coulomb, exactly, against the same rounded product the kernel clamps to.
-    let limit = p.mu * c.f_n.abs();
-    ensure!(
-        c.f_t.abs() <= limit,
-        "|F_t| = {f_t:e} exceeds mu |F_n| = {:e}",
-        x(limit)
-    );
     if p.normal_force == NormalForce::Repulsive {
         ensure!(f_n >= 0.0, "repulsive law pulls: F_n = {f_n:e}");
     }
@@ -743,98 +733,10 @@ fn check_force<R: Real, M: Model>(
     if M::ROTATION {
         check_tangential(p, kin, u_t, dt, c, (tx, ty), e, den)?;
     }
-    if M::ROTATION {
-        // Sliding: the Coulomb force and the truncated spring k_t u_t = -F_t.
-        if c.sliding {
-            ensure!(
-                c.f_t.abs() == limit,
-                "sliding with |F_t| = {f_t:e} != mu |F_n| = {:e}",
-                x(limit)
-            );
-            let k_t = x(p.k_t);
-            let u = x(c.u_t);
-            if k_t > 0.0 {
-                // Truncated to the Coulomb limit, never lengthened beyond the trial stretch
-                // u_old + v_t dt.
-                ensure!(
-                    le(
-                        (k_t * u).abs(),
-                        f_t.abs() * (1.0 + 3.0 * e) + 2.0 * den * (1.0 + k_t)
-                    ),
-                    "sliding spring beyond the Coulomb limit: |k_t u_t| = {:e} > |F_t| = {:e}",
-                    (k_t * u).abs(),
-                    f_t.abs()
-                );
-                // |v_t| <= |dv| + (sigma/2) |spin sum| whatever the normal (the kernel's normal
-                // for a subnormal |d| is not the checker's).
-                let (half_d, spin) = (0.5 * x(p.diameter), x(kin.spin_sum));
-                let big_v = x(kin.dvx).hypot(x(kin.dvy)) + (half_d * spin).abs();
-                let reach = x(u_t).abs() + big_v * x(dt);
-                let tol = 2.0 * e * reach + 4.0 * e * big_v * x(dt) + 4.0 * den;
-                // Where the kernel's own v_t overflows its float type (f32: |v| > 3.4e38), the
-                // trial stretch is infinite and the truncation to the Coulomb limit is all that
-                // holds (checked above).
-                let overflowed = big_v > R::MAX.to_f64() / 4.0;
-                ensure!(
-                    overflowed || le(u.abs(), reach + tol),
-                    "sliding lengthened the spring: |u_t| = {:e} > |u_old| + |v| dt = {reach:e}",
-                    u.abs()
-                );
-            } else {
-                ensure!(u == 0.0, "history {u:e} stored with k_t = 0");
-            }
-        }
-    }
     Ok(())
 }
 
-/// The sticking tangential dashpot's checks with spring weight `w_s`.
-#[allow(clippy::too_many_arguments)]
-fn sticking_dashpot<R: Real>(
-    p: &ContactParams<R>,
-    c: &ContactForce<R>,
-    f_t: f64,
-    v_t: f64,
-    big_v: f64,
-    w_s: f64,
-    e: f64,
-    den: f64,
-) -> Result<(), String> {
-    let eta_t = p.eta_t.to_f64();
-    let k_t_u = w_s * (p.k_t * c.u_t).to_f64();
-    let dash = f_t + k_t_u;
-    let scale = k_t_u.abs() + f_t.abs() + 1.5 * eta_t * big_v;
-    let rate = dash * v_t;
-    ensure!(
-        le(
-            rate,
-            (4.0 * e * scale
-                + 4.0 * den * (1.0 + big_v + eta_t)
-                + 2.0 * den * c.u_t.to_f64().abs())
-                * big_v
-        ),
-        "the tangential dashpot adds energy: (F_t + w_s k_t u_t) v_t = {rate:e} > 0 \
-         (F_t = {f_t:e}, w_s k_t u_t = {k_t_u:e}, v_t = {v_t:e})"
-    );
-    // The kernel forms (w_s k_t) u: a subnormal w_s k_t is off by up to D absolutely, so the
-    // spring term by D |u_t|.
-    let u = c.u_t.to_f64().abs();
-    let tol = 4.0 * e * scale
-        + 4.0 * e * eta_t * big_v
-        + 4.0 * den * (1.0 + big_v + eta_t)
-        + 2.0 * den * u;
-    let a = eta_t * v_t.abs();
-    ensure!(
-        le(0.5 * a - tol, dash.abs()) && le(dash.abs(), 1.5 * a + tol),
-        "tangential dashpot |F_t + w_s k_t u_t| = {:e} outside [1/2, 3/2] eta_t |v_t| = \
-         [{:e}, {:e}]",
-        dash.abs(),
-        0.5 * a,
-        1.5 * a
-    );
-    Ok(())
-}
-
+/// The tangential force and history of a rotating model (module docs).
 #[allow(clippy::too_many_arguments)]
 fn check_tangential<R: Real>(
     p: &ContactParams<R>,
@@ -851,48 +753,62 @@ fn check_tangential<R: Real>(
     let spin = x(kin.spin_sum);
     let (dvx, dvy) = (x(kin.dvx), x(kin.dvy));
     let v_t = dvx * tx + dvy * ty - half_d * spin;
+    // |v_t| and |v_n| <= |dv| + (sigma/2) |spin sum| whatever the normal (the kernel's normal
+    // for a subnormal |d| is not the checker's).
     let big_v = dvx.hypot(dvy) + (half_d * spin).abs();
-    let f_t = x(c.f_t);
-    let u_new = x(c.u_t);
-    let u_old = x(u_t);
+    let (f_t, u_new, u_old, dt) = (x(c.f_t), x(c.u_t), x(u_t), x(dt));
+    let (k_n, eta_n, k_t, eta_t, mu) = (x(p.k_n), x(p.eta_n), x(p.k_t), x(p.eta_t), x(p.mu));
+    // Where the kernel's own velocities overflow its float type (f32: |v| > 3.4e38), only
+    // finiteness (checked above) holds.
+    if big_v > R::MAX.to_f64() / 4.0 {
+        return Ok(());
+    }
 
-    if !c.sliding {
-        // Sticking: F_t = -w_s k_t u_t - w eta_t v_t, dashpot rate -w eta_t v_t^2 <= 0, where
-        // the spring weight w_s is 1, or w in a receding step within a step of separation
-        // (the checker's own w; near the window's edge rounding may pick either, so both are
-        // tried).
-        let (nx, ny) = (ty, -tx);
-        let v_n = dvx * nx + dvy * ny;
-        let window = v_n * x(dt);
-        let overlap = x(c.overlap);
-        let mut weights = [1.0, 1.0];
-        if v_n > 0.0 && window > 0.0 && overlap <= window * (1.0 + 1e-9) {
-            weights[1] = 0.5 + (overlap / window).min(1.0);
-        }
-        let mut verdict = Ok(());
-        for (k, &w_s) in weights.iter().enumerate() {
-            verdict = sticking_dashpot(p, c, f_t, v_t, big_v, w_s, e, den);
-            if verdict.is_ok() || k == 1 {
-                break;
-            }
-        }
-        verdict?;
-        // The history moved by v_t dt times a fraction of the step in [0, 1].
-        let du = u_new - u_old;
-        let step = v_t.abs() * x(dt);
-        // (v_t itself carries an absolute rounding error of a few subnormal units, which the
-        // step multiplies by dt: 4 den dt, visible only for absurd dt; found by the fuzzer at
-        // dt = f32::MAX with a subnormal spin.)
-        let tol_u = 2.0 * e * (u_new.abs() + u_old.abs())
-            + 4.0 * e * big_v * x(dt)
-            + 4.0 * den * (1.0 + x(dt));
+    // Coulomb over the step's window: |F_t| <= mu max |F_n(tau)| w, with w <= 3/2 the part of
+    // the window in contact and |F_n(tau) - F_n(t_n)| <= k_n |v_n| dt over it.
+    let f_phys = x(p.k_n * c.overlap).abs() + eta_n * big_v;
+    let reach = f_phys + k_n * big_v * dt;
+    let bound = 1.5 * mu * reach;
+    ensure!(
+        le(f_t.abs(), bound * (1.0 + 32.0 * e) + 32.0 * den * (1.0 + mu)),
+        "|F_t| = {f_t:e} exceeds the window's Coulomb bound 1.5 mu (|F_n| + k_n |v| dt) = \
+         {bound:e}"
+    );
+    // The force is at most spring plus dashpot: |F_t| <= 1.5 (k_t max |u| + eta_t |v_t|).
+    let u_max = u_old.abs() + 1.5 * big_v * dt;
+    let spring_dashpot = 1.5 * (k_t * u_max + eta_t * big_v);
+    ensure!(
+        le(
+            f_t.abs(),
+            spring_dashpot * (1.0 + 32.0 * e) + 32.0 * den * (1.0 + k_t + eta_t)
+        ),
+        "|F_t| = {f_t:e} exceeds spring plus dashpot 1.5 (k_t |u| + eta_t |v|) = \
+         {spring_dashpot:e}"
+    );
+    // The stretch is never lengthened beyond free motion over the window (at most 3/2 dt):
+    // sliding only shortens it.
+    let tol = 8.0 * e * u_max + 8.0 * den * (1.0 + dt);
+    if k_t > 0.0 {
         ensure!(
-            le(-du * v_t.signum(), tol_u) && le(du.abs(), step + tol_u),
-            "history moved by {du:e}, not a fraction of v_t dt = {:e}",
-            v_t * x(dt)
+            le(u_new.abs(), u_max + tol),
+            "the stretch grew to |u_t| = {:e} beyond |u_old| + 1.5 |v| dt = {u_max:e}",
+            u_new.abs()
         );
     }
-    // A fresh contact (no stored spring) pushes against the slip.
+    if k_t == 0.0 {
+        ensure!(u_new == 0.0, "history {u_new:e} stored with k_t = 0");
+    } else if !c.sliding {
+        // Sticking: the history moved by v_t times a fraction of the step in [0, 3/2].
+        let du = u_new - u_old;
+        let step = 1.5 * v_t.abs() * dt;
+        let tol_u = 4.0 * e * (u_new.abs() + u_old.abs()) + 8.0 * e * big_v * dt + tol;
+        ensure!(
+            le(-du * v_t.signum(), tol_u) && le(du.abs(), step + tol_u),
+            "sticking history moved by {du:e}, not a fraction in [0, 3/2] of v_t dt = {:e}",
+            v_t * dt
+        );
+    }
+    // A fresh contact (no stored stretch) pushes against the slip.
     if u_old == 0.0 && v_t.abs() > 8.0 * e * big_v + 8.0 * den {
         ensure!(
             f_t * v_t <= 0.0,

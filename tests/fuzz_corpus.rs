@@ -164,7 +164,7 @@ fn replay() {
     println!("strict: {:?}", check_contact_case_strict(&bytes));
 }
 
-/// The safe bound of the Overflow invariant is honest on both sides: every input at 1e75
+/// The safe bound of the Overflow invariant is honest on both sides: every input at 1e60
 /// (worst signs of the seed `all-at-safe-bound`) stays finite, while at 1e100 the torque is
 /// genuinely beyond f64 (1e400) and the law reports Overflow.
 #[test]

@@ -70,15 +70,15 @@ impl Case {
 pub const PINNED: [(Case, u64, u64, u64); 2] = [
     (
         Case::WallsAb2,
-        0x8edc_f50c_b0ac_039d,
-        0x4cd7_a89b_fccb_3c3c,
-        0x4cd7_a89b_fccb_3c3c,
+        0x505f_9862_7e9f_b177,
+        0xc219_f1a9_e014_4567,
+        0xc219_f1a9_e014_4567,
     ),
     (
         Case::LeesEdwardsVv,
-        0x1d22_f40f_d179_4a68,
-        0xc33c_24f2_f9bc_fba7,
-        0xc33c_24f2_f9bc_fba7,
+        0x1dcc_4fee_88b2_b9f4,
+        0x70a0_0f8b_b6f2_9133,
+        0x70a0_0f8b_b6f2_9133,
     ),
 ];
 

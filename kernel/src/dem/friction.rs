@@ -138,19 +138,47 @@ pub(crate) fn tangential<R: Real>(
             sliding: f_t != trial,
         };
     }
+    let k = p.k_t;
+    let (l_a, l_b) = (limit.at(a), limit.at(b));
+    let (f_a, f_b) = (limit.f0 + limit.rate * a, limit.f0 + limit.rate * b);
+    // F_n keeps its sign over [a, b], so L is linear there.
+    let linear = (f_a > R::ZERO) == (f_b > R::ZERO);
     let stretch_end = u_t + v_t * (b - a);
-    let inside = |u: R, tau: R| (-p.k_t * u - d).abs() <= limit.at(tau);
-    let same_side = (limit.f0 + limit.rate * a > R::ZERO) == (limit.f0 + limit.rate * b > R::ZERO);
-    if same_side && inside(u_t, a) && inside(stretch_end, b) {
+    let (trial_a, trial_b) = (-k * u_t - d, -k * stretch_end - d);
+    if linear && trial_a.abs() <= l_a && trial_b.abs() <= l_b {
         // Sticks throughout (linear functions inside at both ends stay inside).
         let mid = u_t + v_t * (b - a) * R::HALF;
         return Tangential {
-            f_t: (-p.k_t * mid - d) * ((b - a) / dt),
+            f_t: (-k * mid - d) * ((b - a) / dt),
             u_t: u_t + v_t * (h - a),
             sliding: false,
         };
     }
-    sweep(p.k_t, d, v_t, &limit, a, b, h, u_t, dt)
+    // Slides throughout, the stretch carried by one end of its interval: the trial force
+    // beyond the limit at the start, on the side the motion keeps pushing, and no kink of the
+    // interval's ends (L = |eta_t v_t|) inside. Then F_t is the mean limit with the sign of T.
+    if linear && (l_a > d.abs()) == (l_b > d.abs()) {
+        let side = if trial_a < -l_a {
+            R::ONE
+        } else if trial_a > l_a {
+            -R::ONE
+        } else {
+            R::ZERO
+        };
+        // The carrying end: B+ = max(0, (L - d)/k) (side 1) or B- = min(0, (-L - d)/k).
+        let end = |l: R| ((side * l - d) / k).max(R::ZERO) * side.max(R::ZERO)
+            + ((side * l - d) / k).min(R::ZERO) * (-side).max(R::ZERO);
+        let (e_a, e_b) = (end(l_a), end(l_b));
+        let pushing = side * (v_t * (b - a) - (e_b - e_a)) >= R::ZERO;
+        if side != R::ZERO && pushing && side * u_t >= side * e_a {
+            return Tangential {
+                f_t: -side * (l_a + l_b) * R::HALF * ((b - a) / dt),
+                u_t: e_b + v_t * (h - b),
+                sliding: true,
+            };
+        }
+    }
+    sweep(k, d, v_t, &limit, a, b, h, u_t, dt)
 }
 
 /// The general path: the stretch swept through the window piece by piece (module docs).
@@ -220,13 +248,15 @@ fn sweep<R: Real>(
                 q0,
                 q1,
             };
-            clamped += piece.clamped_integral(span);
-            free += piece.integral(span);
+            // Means times fractions of dt (a product with the span itself could overflow).
+            let share = span / dt;
+            clamped += piece.clamped_mean() * share;
+            free += piece.mean() * share;
         }
         u = u_to;
     }
     Tangential {
-        f_t: clamped / dt,
+        f_t: clamped,
         u_t: u + v * (h - b),
         sliding: carried || clamped != free,
     }
@@ -248,14 +278,14 @@ struct Linear<R> {
 }
 
 impl<R: Real> Linear<R> {
-    /// The integral of p over the interval of length `len`.
-    fn integral(&self, len: R) -> R {
-        (self.p0 + self.p1) * R::HALF * len
+    /// The mean of p over the interval.
+    fn mean(&self) -> R {
+        (self.p0 + self.p1) * R::HALF
     }
 
-    /// The integral of p clamped to [-q, q] over the interval of length `len`: exact, by
-    /// splitting where p crosses q or -q (the clamp is linear between those points).
-    fn clamped_integral(&self, len: R) -> R {
+    /// The mean of p clamped to [-q, q] over the interval: exact, by splitting where p crosses
+    /// q or -q (the clamp is linear between those points).
+    fn clamped_mean(&self) -> R {
         let at = |x: R| {
             let (p, q) = (
                 self.p0 + (self.p1 - self.p0) * x,
@@ -275,6 +305,6 @@ impl<R: Real> Linear<R> {
         let y = cross(self.p0 + self.q0, self.p1 + self.q1);
         let (x1, x2) = (x.min(y), x.max(y));
         let piece = |from: R, to: R| (at(from) + at(to)) * R::HALF * (to - from);
-        (piece(R::ZERO, x1) + piece(x1, x2) + piece(x2, R::ONE)) * len
+        piece(R::ZERO, x1) + piece(x1, x2) + piece(x2, R::ONE)
     }
 }
