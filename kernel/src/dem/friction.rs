@@ -154,26 +154,37 @@ pub(crate) fn tangential<R: Real>(
             sliding: false,
         };
     }
-    // Slides throughout, the stretch carried by one end of its interval: the trial force
-    // beyond the limit at the start, on the side the motion keeps pushing, and no kink of the
-    // interval's ends (L = |eta_t v_t|) inside. Then F_t is the mean limit with the sign of T.
-    if linear && (l_a > d.abs()) == (l_b > d.abs()) {
-        let side = if trial_a < -l_a {
-            R::ONE
-        } else if trial_a > l_a {
-            -R::ONE
-        } else {
-            R::ZERO
+    // Slides throughout: the free trial force beyond the limit on the same side at both ends,
+    // the carrying end of the stretch's interval (B+ for T < -L, B- for T > L) moving outward no
+    // faster than the stretch, and no kink of it (L = |eta_t v_t|) inside. Then the stretch is
+    // min(free, B+) (or max(free, B-)), the trial force stays at or beyond the limit, and F_t is
+    // the mean limit with the sign of T.
+    let side = if trial_a < -l_a {
+        R::ONE
+    } else if trial_a > l_a {
+        -R::ONE
+    } else {
+        R::ZERO
+    };
+    if linear && side != R::ZERO && side * trial_b < -l_b && (l_a > d.abs()) == (l_b > d.abs()) {
+        let end = |l: R| {
+            let u = (side * l - d) / k;
+            if side > R::ZERO {
+                u.max(R::ZERO)
+            } else {
+                u.min(R::ZERO)
+            }
         };
-        // The carrying end: B+ = max(0, (L - d)/k) (side 1) or B- = min(0, (-L - d)/k).
-        let end = |l: R| ((side * l - d) / k).max(R::ZERO) * side.max(R::ZERO)
-            + ((side * l - d) / k).min(R::ZERO) * (-side).max(R::ZERO);
         let (e_a, e_b) = (end(l_a), end(l_b));
-        let pushing = side * (v_t * (b - a) - (e_b - e_a)) >= R::ZERO;
-        if side != R::ZERO && pushing && side * u_t >= side * e_a {
+        if side * (v_t * (b - a) - (e_b - e_a)) >= R::ZERO {
+            let u_b = if side > R::ZERO {
+                stretch_end.min(e_b)
+            } else {
+                stretch_end.max(e_b)
+            };
             return Tangential {
                 f_t: -side * (l_a + l_b) * R::HALF * ((b - a) / dt),
-                u_t: e_b + v_t * (h - b),
+                u_t: u_b + v_t * (h - b),
                 sliding: true,
             };
         }
