@@ -1,5 +1,5 @@
 //! Tangential restitution of two-body collisions through the real DEM pipeline against
-//! `collision::reference` (the converged two-body collision of the same contact law, an
+//! `collision::converged` (the converged two-body collision of the same contact law, an
 //! independent integration with every stick/slip switch located in time) and against the closed
 //! forms of `collision::tangential` (Walton's sliding line, the sticking oscillator): the
 //! reference's own convergence and analytic limits, the DEM's error at the production step and
@@ -8,9 +8,8 @@
 //! At impact speed 0.01 (0.001 for the convergence order, where the turn of the line of centres,
 //! which moves beta by ~1e-4 at 0.01, is negligible).
 
+use granshear_kernel::collision::converged::{converged_collision, SlidingRule};
 use granshear_kernel::collision::experiment::{collide, CollisionSetup, Impact, Outcome};
-use granshear_kernel::collision::reference::{reference_collision, SlidingRule};
-use granshear_kernel::collision::NormalRestitution;
 use granshear_kernel::dem::{Frictional, Integrator, NormalForce};
 
 const SPEED: f64 = 0.01;
@@ -40,9 +39,16 @@ fn setup(integrator: Integrator, force: NormalForce, spt: f64) -> CollisionSetup
 /// The converged beta of `s`'s law at `cot` (the reference with t_c/65536 Runge-Kutta steps:
 /// within 1e-5 of the limit, test below).
 fn converged(s: &CollisionSetup<f64>, cot: f64) -> f64 {
-    reference_collision(&s.contact, SlidingRule::Shorten, s.mass, s.inertia, cot, 65536)
-        .unwrap()
-        .beta
+    converged_collision(
+        &s.contact,
+        SlidingRule::Shorten,
+        s.mass,
+        s.inertia,
+        cot,
+        65536,
+    )
+    .unwrap()
+    .beta
 }
 
 #[test]
@@ -57,7 +63,7 @@ fn the_reference_converges_in_its_own_step() {
         law.normal_force = force;
         for cot in COTS {
             let at = |n| {
-                reference_collision(&law, SlidingRule::Shorten, s.mass, s.inertia, cot, n)
+                converged_collision(&law, SlidingRule::Shorten, s.mass, s.inertia, cot, n)
                     .unwrap()
                     .beta
             };
@@ -84,7 +90,10 @@ fn the_reference_meets_its_analytic_limits() {
         for cot in [0.05, 0.1, 0.2] {
             let line = -1.0 + th.slope_coulomb * cot;
             let b = converged(&s, cot);
-            assert!((b - line).abs() < 1e-9, "{force:?} cot {cot}: {b} vs {line}");
+            assert!(
+                (b - line).abs() < 1e-9,
+                "{force:?} cot {cot}: {b} vs {line}"
+            );
         }
         // Head-on: sticks to the force zero t_F, where the limit vanishes and the stretch is
         // shortened to what the dashpot balances, u = -eta_t v_t / k_t; then (linear law)
@@ -98,7 +107,10 @@ fn the_reference_meets_its_analytic_limits() {
             NormalForce::Repulsive => th.beta_force_zero,
             _ => {
                 let u0 = -s.contact.eta_t * xd_f / s.contact.k_t;
-                assert!(u0 > 0.0 && u0 < x_f, "the dashpot balances part of the spring");
+                assert!(
+                    u0 > 0.0 && u0 < x_f,
+                    "the dashpot balances part of the spring"
+                );
                 let (x, xd) = osc.state(normal.t_c - t_f);
                 -(-osc.w0 * osc.w0 * u0 * x + xd_f * xd)
             }
@@ -161,7 +173,7 @@ fn the_truncation_rule_has_no_clean_limit_near_the_crossover() {
     // wanders as the step is refined, while the shortening rule's settles.
     let s = setup(Integrator::AdamsBashforth2, NormalForce::Linear, 50.0);
     let at = |rule, cot, n| {
-        reference_collision(&s.contact, rule, s.mass, s.inertia, cot, n)
+        converged_collision(&s.contact, rule, s.mass, s.inertia, cot, n)
             .unwrap()
             .beta
     };

@@ -770,7 +770,10 @@ fn check_tangential<R: Real>(
     let reach = f_phys + k_n * big_v * dt;
     let bound = 1.5 * mu * reach;
     ensure!(
-        le(f_t.abs(), bound * (1.0 + 32.0 * e) + 32.0 * den * (1.0 + mu)),
+        le(
+            f_t.abs(),
+            bound * (1.0 + 32.0 * e) + 32.0 * den * (1.0 + mu)
+        ),
         "|F_t| = {f_t:e} exceeds the window's Coulomb bound 1.5 mu (|F_n| + k_n |v| dt) = \
          {bound:e}"
     );

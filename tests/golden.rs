@@ -30,14 +30,14 @@ fn golden_hash(case: Case) -> u64 {
 /// temperature 1, 2,000 steps of t_c/50.
 #[test]
 fn frictional_ab2_walls() {
-    assert_eq!(golden_hash(Case::FrictionalAb2Walls), 0xe22e_6d7b_4f82_a191);
+    assert_eq!(golden_hash(Case::FrictionalAb2Walls), 0x6f4d_3f1f_86ea_9396);
 }
 
 #[test]
 fn frictional_vv_lees_edwards() {
     assert_eq!(
         golden_hash(Case::FrictionalVvLeesEdwards),
-        0xbfa2_fe41_4b42_0bb6
+        0x637d_982a_d8a1_7bd7
     );
 }
 
@@ -52,7 +52,7 @@ fn smooth_ab2_walls() {
 fn frictional_ab2_compressed_patch() {
     assert_eq!(
         golden_hash(Case::FrictionalAb2CompressedPatch),
-        0x5431_a59d_24f6_bd75
+        0xe3a3_9ffa_ec1b_9f7f
     );
 }
 

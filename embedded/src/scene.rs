@@ -70,15 +70,15 @@ impl Case {
 pub const PINNED: [(Case, u64, u64, u64); 2] = [
     (
         Case::WallsAb2,
-        0x505f_9862_7e9f_b177,
-        0xc219_f1a9_e014_4567,
-        0xc219_f1a9_e014_4567,
+        0xa06c_0ac0_1127_2e4c,
+        0x8893_780a_0e3e_4a40,
+        0x8893_780a_0e3e_4a40,
     ),
     (
         Case::LeesEdwardsVv,
-        0x1dcc_4fee_88b2_b9f4,
-        0x70a0_0f8b_b6f2_9133,
-        0x70a0_0f8b_b6f2_9133,
+        0x5f86_6831_5b33_0705,
+        0x1c1f_be73_373f_eff2,
+        0x1c1f_be73_373f_eff2,
     ),
 ];
 

@@ -7,7 +7,7 @@
 //!   (overlap zero, force zero), and the inverse: eta_n from a target e.
 //! - [`tangential`]: the sticking restitution beta_0 with the effective mass M/A,
 //!   A = 1 + m sigma^2/(4I), Walton's sliding branch and the crossover gamma_0.
-//! - [`reference`]: the converged (dt -> 0) two-body collision of the contact law itself, with
+//! - [`converged`]: the converged (dt -> 0) two-body collision of the contact law itself, with
 //!   its stick/slip switches and the normal force's zero located in time.
 //! - [`experiment`]: a two-body collision run through [`Sim`](crate::dem::Sim), the same
 //!   pipeline as the shear cell, returning the measured e, beta, contact duration and slip.
@@ -17,10 +17,10 @@
 //! (sigma/2)(w_i + w_j) x n, so G_n = dv.n (< 0 approaching) and G_t = dv.t - (sigma/2)(w_i + w_j).
 //! e = -G'_n/G_n (3.7), beta = -G'_t/G_t (3.8), cot(gamma) = |G_n|/|G_t| (3.11).
 
+pub mod converged;
 pub mod experiment;
 pub mod normal;
 pub mod oscillator;
-pub mod reference;
 pub mod tangential;
 
 pub use normal::{EndOfContact, NormalRestitution, RestitutionError};

@@ -20,7 +20,7 @@
 //! and carried along by its ends where they push (a sweeping process: continuous in time, with
 //! a limit as dt -> 0). The thesis does not spell out a rule (SPEC 1). Two common ones were
 //! measured against this one with the converged two-body collision
-//! ([`reference`](crate::collision::reference), docs/restitution.md):
+//! ([`converged`](crate::collision::converged), docs/restitution.md):
 //! - truncating the spring alone to the limit, k_t |u_t| <= L (Cundall-Strack): it cuts the
 //!   stretch in finite jumps whenever the spring and the dashpot oppose at the limit, and near
 //!   the stick/slip crossover (cot gamma 1-1.3) those jumps chatter, so beta has no clean limit
@@ -45,9 +45,13 @@
 //!
 //! so L, B+ and B- are piecewise linear (kinks where F_n = 0 and where L = |eta_t v_t|), the
 //! stretch is piecewise linear (kinks where it meets an end of its interval), and the step's
-//! force is the exact mean of clamp(T, -L, L) over the window. A step that sticks throughout
-//! (checked at the window's ends, which suffices for linear functions) takes the fast path:
-//! F_t = T at the midpoint of [a, b], times (b - a)/dt.
+//! force is the exact mean of clamp(T, -L, L) over the window. Two common cases take a fast
+//! path (checked at the window's ends, which suffices for linear functions): a step that sticks
+//! throughout, F_t = T at the midpoint of [a, b] times (b - a)/dt, and one that sticks and then
+//! slides, or slides throughout, against one side of the limit; the rest (the zero of F_n, a
+//! kink of the stretch's interval, slip reversal) is swept piece by piece. In the thesis scene's
+//! dilute start 95% of the contact steps take a fast path, and the step costs 0.4% more
+//! instructions than with the point rule it replaced (docs/PERFORMANCE.md).
 //!
 //! This makes every stick/slip switch, and the zero of F_n near the end of the contact (where L
 //! vanishes and the stretch is cut whatever the impact angle), fall where it falls within the
@@ -90,7 +94,12 @@ struct Limit<R> {
 impl<R: Real> Limit<R> {
     fn at(&self, tau: R) -> R {
         let f = self.f0 + self.rate * tau;
-        self.mu * if self.repulsive { f.max(R::ZERO) } else { f.abs() }
+        self.mu
+            * if self.repulsive {
+                f.max(R::ZERO)
+            } else {
+                f.abs()
+            }
     }
 
     /// Where F_n = `level` (one of the kinks), if the rate is not zero.
@@ -154,19 +163,21 @@ pub(crate) fn tangential<R: Real>(
             sliding: false,
         };
     }
-    // Slides throughout: the free trial force beyond the limit on the same side at both ends,
-    // the carrying end of the stretch's interval (B+ for T < -L, B- for T > L) moving outward no
-    // faster than the stretch, and no kink of it (L = |eta_t v_t|) inside. Then the stretch is
-    // min(free, B+) (or max(free, B-)), the trial force stays at or beyond the limit, and F_t is
-    // the mean limit with the sign of T.
-    let side = if trial_a < -l_a {
+    // Sticks, then slides (or slides throughout): the free trial force T inside the limit or
+    // beyond it at the start and beyond it at the end on one side, the end of the stretch's
+    // interval on that side (B+ for T < -L, B- for T > L) moving outward no faster than the
+    // stretch, and no kink of it (L = |eta_t v_t|) inside. Then T is free until it meets the
+    // limit at tau_h (linear interpolation: both are linear), F_t = -+L after, and the stretch
+    // ends at min(free, B+) (or max(free, B-)).
+    let side = if trial_b < -l_b {
         R::ONE
-    } else if trial_a > l_a {
+    } else if trial_b > l_b {
         -R::ONE
     } else {
         R::ZERO
     };
-    if linear && side != R::ZERO && side * trial_b < -l_b && (l_a > d.abs()) == (l_b > d.abs()) {
+    let (g_a, g_b) = (side * trial_a + l_a, side * trial_b + l_b);
+    if linear && side != R::ZERO && side * trial_a <= l_a && (l_a > d.abs()) == (l_b > d.abs()) {
         let end = |l: R| {
             let u = (side * l - d) / k;
             if side > R::ZERO {
@@ -177,13 +188,22 @@ pub(crate) fn tangential<R: Real>(
         };
         let (e_a, e_b) = (end(l_a), end(l_b));
         if side * (v_t * (b - a) - (e_b - e_a)) >= R::ZERO {
+            // g = side T + L: > 0 inside, <= 0 at or beyond the limit (g_b < 0).
+            let x = if g_a > R::ZERO {
+                g_a / (g_a - g_b)
+            } else {
+                R::ZERO
+            };
+            let l_h = l_a + (l_b - l_a) * x;
+            let free = x * (trial_a - side * l_h) * R::HALF;
+            let slid = -side * (R::ONE - x) * (l_h + l_b) * R::HALF;
             let u_b = if side > R::ZERO {
                 stretch_end.min(e_b)
             } else {
                 stretch_end.max(e_b)
             };
             return Tangential {
-                f_t: -side * (l_a + l_b) * R::HALF * ((b - a) / dt),
+                f_t: (free + slid) * ((b - a) / dt),
                 u_t: u_b + v_t * (h - b),
                 sliding: true,
             };
@@ -236,8 +256,16 @@ fn sweep<R: Real>(
         u = cut;
         let (s_up, s_lo) = ((up1 - up0) / len, (lo1 - lo0) / len);
         // Free until the stretch meets an end of its interval, then carried by it.
-        let t_up = if v > s_up { (up0 - u) / (v - s_up) } else { R::MAX };
-        let t_lo = if v < s_lo { (u - lo0) / (s_lo - v) } else { R::MAX };
+        let t_up = if v > s_up {
+            (up0 - u) / (v - s_up)
+        } else {
+            R::MAX
+        };
+        let t_lo = if v < s_lo {
+            (u - lo0) / (s_lo - v)
+        } else {
+            R::MAX
+        };
         let hit = t_up.min(t_lo).max(R::ZERO).min(len);
         carried |= hit < len;
         let u_hit = u + v * hit;
@@ -252,7 +280,10 @@ fn sweep<R: Real>(
         };
         let (l0, l1) = (limit.at(from), limit.at(to));
         let l_hit = l0 + (l1 - l0) * (hit / len);
-        for (u0, u1, q0, q1, span) in [(u, u_hit, l0, l_hit, hit), (u_hit, u_to, l_hit, l1, len - hit)] {
+        for (u0, u1, q0, q1, span) in [
+            (u, u_hit, l0, l_hit, hit),
+            (u_hit, u_to, l_hit, l1, len - hit),
+        ] {
             let piece = Linear {
                 p0: -k * u0 - d,
                 p1: -k * u1 - d,

@@ -46,7 +46,7 @@ use crate::Real;
 
 /// The converged outcome of one collision.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ReferenceOutcome<R> {
+pub struct ConvergedOutcome<R> {
     /// Normal restitution.
     pub e: R,
     /// Tangential restitution.
@@ -191,22 +191,22 @@ impl<R: Real> Law<R> {
 /// Runge-Kutta steps per contact time.
 ///
 /// ```
-/// use granshear_kernel::collision::reference::{reference_collision, SlidingRule};
+/// use granshear_kernel::collision::converged::{converged_collision, SlidingRule};
 /// use granshear_kernel::dem::ContactParams;
 /// let law = ContactParams::<f64>::thesis();
 /// // Grazing: slides throughout, on the line -1 + mu (1 + 2 e_F - e) A cot(gamma).
-/// let out = reference_collision(&law, SlidingRule::Shorten, 1.0, 0.125, 0.3, 4096).unwrap();
+/// let out = converged_collision(&law, SlidingRule::Shorten, 1.0, 0.125, 0.3, 4096).unwrap();
 /// assert!((out.beta - (-1.0 + 1.1344 * 0.3)).abs() < 1e-3);
 /// assert!((out.e - 0.885357).abs() < 1e-6);
 /// ```
-pub fn reference_collision<R: Real>(
+pub fn converged_collision<R: Real>(
     contact: &ContactParams<R>,
     rule: SlidingRule,
     mass: R,
     inertia: R,
     cot_gamma: R,
     steps_per_contact: u32,
-) -> Result<ReferenceOutcome<R>, RestitutionError> {
+) -> Result<ConvergedOutcome<R>, RestitutionError> {
     contact.validate()?;
     if !(mass.is_finite() && mass > R::ZERO) {
         return Err(ParamError::NotPositive("mass").into());
@@ -279,7 +279,7 @@ pub fn reference_collision<R: Real>(
         if law.ended(&y) {
             let e = y[1].abs() / g_n;
             // The repulsive law's stretch is cut to zero with the force; v_t is what it is.
-            return Ok(ReferenceOutcome {
+            return Ok(ConvergedOutcome {
                 e,
                 beta: -y[3] / g_t,
                 duration: t,
