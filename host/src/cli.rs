@@ -24,7 +24,7 @@ pub enum Command {
     /// Measure particle-steps per second on the thesis scene (single thread).
     Bench(bench::BenchArgs),
     /// Restitution of the contact law: e, beta_0, Walton's line against two-body DEM collisions
-    /// (thesis ch. 3, fig. 3.3). Writes collide.csv (cot_gamma, beta_sim, beta_theory, e_sim,
+    /// (thesis ch. 3, fig. 3.3). Writes collide.csv (cot_gamma, beta_sim, beta_theory, beta_walton, e_sim,
     /// e_theory, slid = fraction of the contact's steps that slid) and beta.svg.
     Collide(crate::collide::CollideArgs),
     /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.

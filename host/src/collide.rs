@@ -3,11 +3,14 @@
 //! Prints e, t_c, beta_0, Walton's slope and gamma_0 for the contact law beside the thesis's
 //! printed values, runs two-body collisions through the real DEM
 //! ([`granshear_kernel::collision::experiment`]) over a log-spaced range of cot(gamma), and
-//! writes `collide.csv` (`cot_gamma,beta_sim,beta_theory,e_sim,e_theory,slid`) and `beta.svg`
-//! (beta against cot gamma: Walton's two branches as a line, the DEM as points; thesis fig. 3.3)
-//! into `--out`. `slid` is the fraction of the contact's force evaluations that slid (0: stuck
-//! throughout, 1: slid throughout). `--convergence` instead tabulates the error in e and beta_0
-//! against dt for both integrators, with the cost per collision (`convergence.csv`).
+//! writes `collide.csv` (`cot_gamma,beta_sim,beta_theory,beta_walton,e_sim,e_theory,slid`) and
+//! `beta.svg` (beta against cot gamma: the contact law converged in dt and Walton's two branches
+//! as lines, the DEM as points; thesis fig. 3.3) into `--out`. `beta_theory` is the law itself
+//! with dt -> 0 ([`granshear_kernel::collision::converged`]), `beta_walton` Walton's two
+//! branches with the sticking beta_0 (3.9); `slid` is the fraction of the contact's force
+//! evaluations that slid (0: stuck throughout, 1: slid throughout). `--convergence` instead
+//! tabulates the errors in e and beta against dt for both integrators, with the cost per
+//! collision (`convergence.csv`, [`crate::collide_convergence`]).
 //!
 //! The contact law comes from flags or from the `[contact]` table of a scene file
 //! (`--scene`): keys `k_n`, `eta_n` (or `e`, a target normal restitution from which eta_n is
@@ -15,10 +18,10 @@
 //! Missing keys take the thesis's values; k_t and eta_t default to k_n/4 and eta_n/2 (3.24).
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
+use granshear_kernel::collision::converged::{converged_collision, SlidingRule};
 use granshear_kernel::collision::experiment::{collide, CollisionSetup, Impact, Outcome};
 use granshear_kernel::collision::normal::{eta_n_for, EndOfContact, NormalRestitution};
 use granshear_kernel::collision::tangential::TangentialRestitution;
@@ -87,8 +90,9 @@ pub struct CollideArgs {
     /// Overwrite existing results in --out.
     #[arg(long)]
     pub force: bool,
-    /// Tabulate the error in e and beta_0 against dt (t_c/10 to t_c/1000) for both integrators
-    /// with the cost per collision, into convergence.csv, instead of the cot(gamma) sweep.
+    /// Tabulate the errors in e and beta (against the law converged in dt) against dt (t_c/10
+    /// to t_c/1000) for both integrators with the cost per collision, into convergence.csv,
+    /// instead of the cot(gamma) sweep.
     #[arg(long)]
     pub convergence: bool,
 }
@@ -246,7 +250,7 @@ pub fn run(a: &CollideArgs) -> Result<()> {
     let out = OutputDir::create(&a.out, a.force)?;
     if a.convergence {
         out.claim(&["convergence.csv"])?;
-        return convergence(&setup, &out);
+        return crate::collide_convergence::convergence(&setup, &out);
     }
     if !(a.cot_min > 0.0 && a.cot_max > a.cot_min && a.cot_max.is_finite()) {
         bail!(
@@ -272,7 +276,8 @@ pub fn run(a: &CollideArgs) -> Result<()> {
         let o = store
             .collide(&setup, &Impact::new(a.speed, cot))
             .with_context(|| format!("collision at cot(gamma) = {cot}"))?;
-        rows.push(cot, &o, tangential.walton(cot), normal.e);
+        let converged = converged_beta(&setup, cot, 16384)?;
+        rows.push(cot, &o, converged, tangential.walton(cot), normal.e);
     }
     let csv = out.file("collide.csv")?;
     write_columns(
@@ -281,6 +286,7 @@ pub fn run(a: &CollideArgs) -> Result<()> {
             "cot_gamma",
             "beta_sim",
             "beta_theory",
+            "beta_walton",
             "e_sim",
             "e_theory",
             "slid",
@@ -289,6 +295,7 @@ pub fn run(a: &CollideArgs) -> Result<()> {
             &rows.cot,
             &rows.beta,
             &rows.beta_theory,
+            &rows.beta_walton,
             &rows.e,
             &rows.e_theory,
             &rows.slid,
@@ -303,6 +310,14 @@ pub fn run(a: &CollideArgs) -> Result<()> {
         lx.sort_by(f64::total_cmp);
     }
     let ly: Vec<f64> = lx.iter().map(|&c| tangential.walton(c)).collect();
+    // The law itself, converged in dt, on a log-spaced line.
+    let cx: Vec<f64> = (0..120)
+        .map(|k| a.cot_min * (ratio * k as f64 / 119.0).exp())
+        .collect();
+    let cy = cx
+        .iter()
+        .map(|&c| converged_beta(&setup, c, 16384))
+        .collect::<Result<Vec<f64>>>()?;
     let svg = out.file("beta.svg")?;
     plot_svg(
         &svg,
@@ -332,6 +347,12 @@ pub fn run(a: &CollideArgs) -> Result<()> {
                 style: Style::Line,
             },
             Series {
+                label: "the contact law, converged in dt",
+                x: &cx,
+                y: &cy,
+                style: Style::Line,
+            },
+            Series {
                 label: "two-body DEM",
                 x: &rows.cot,
                 y: &rows.beta,
@@ -339,6 +360,12 @@ pub fn run(a: &CollideArgs) -> Result<()> {
             },
         ],
     )?;
+    let worst_beta = rows
+        .beta
+        .iter()
+        .zip(&rows.beta_theory)
+        .map(|(b, c)| (b - c).abs())
+        .fold(0.0, f64::max);
     let worst_e = rows
         .e
         .iter()
@@ -348,8 +375,9 @@ pub fn run(a: &CollideArgs) -> Result<()> {
         .fold(0.0, f64::max);
     println!();
     println!(
-        "{} collisions at |G| = {} with dt = t_c/{}: max |e_sim - e| = {:.2e} for cot >= 0.5",
-        a.points, a.speed, a.steps_per_contact, worst_e
+        "{} collisions at |G| = {} with dt = t_c/{}: max |e_sim - e| = {:.2e} for cot >= 0.5, \
+         max |beta_sim - beta_theory| = {:.2e} (beta_theory: the law converged in dt)",
+        a.points, a.speed, a.steps_per_contact, worst_e, worst_beta
     );
     println!("wrote {} and {}", csv.display(), svg.display());
     Ok(())
@@ -361,30 +389,48 @@ struct Rows {
     cot: Vec<f64>,
     beta: Vec<f64>,
     beta_theory: Vec<f64>,
+    beta_walton: Vec<f64>,
     e: Vec<f64>,
     e_theory: Vec<f64>,
     slid: Vec<f64>,
 }
 
 impl Rows {
-    fn push(&mut self, cot: f64, o: &Outcome<f64>, beta_theory: f64, e_theory: f64) {
+    fn push(&mut self, cot: f64, o: &Outcome<f64>, beta_theory: f64, walton: f64, e_theory: f64) {
         self.cot.push(cot);
         self.beta.push(o.beta);
         self.beta_theory.push(beta_theory);
+        self.beta_walton.push(walton);
         self.e.push(o.e);
         self.e_theory.push(e_theory);
         self.slid.push(o.sliding_fraction());
     }
 }
 
+/// beta of the setup's contact law at `cot`, converged in dt: the kernel's
+/// [`converged_collision`] with t_c/`steps` Runge-Kutta steps (16384: within 2e-5 of the
+/// limit; 65536: within ~1e-5; tests/collision_tangential.rs).
+pub(crate) fn converged_beta(setup: &CollisionSetup<f64>, cot: f64, steps: u32) -> Result<f64> {
+    converged_collision(
+        &setup.contact,
+        SlidingRule::Shorten,
+        setup.mass,
+        setup.inertia,
+        cot,
+        steps,
+    )
+    .map(|o| o.beta)
+    .map_err(|e| anyhow::anyhow!("converged collision at cot(gamma) = {cot}: {e}"))
+}
+
 /// Owned storage for the kernel's experiment (the kernel does not allocate).
-struct Storage {
+pub(crate) struct Storage {
     reals: Vec<f64>,
     indices: Vec<u32>,
 }
 
 impl Storage {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         let size = CollisionSetup::<f64>::capacity().storage::<Frictional>();
         Self {
             reals: vec![0.0; size.reals],
@@ -392,7 +438,11 @@ impl Storage {
         }
     }
 
-    fn collide(&mut self, s: &CollisionSetup<f64>, i: &Impact<f64>) -> Result<Outcome<f64>> {
+    pub(crate) fn collide(
+        &mut self,
+        s: &CollisionSetup<f64>,
+        i: &Impact<f64>,
+    ) -> Result<Outcome<f64>> {
         collide::<f64, Frictional>(s, i, &mut self.reals, &mut self.indices)
             .map_err(|e| anyhow::anyhow!("{e}"))
     }
@@ -478,90 +528,6 @@ fn print_summary(
     );
 }
 
-/// `--convergence`: error in e (head-on) and beta_0 (cot gamma = 1e4) against dt for both
-/// integrators, and the wall-clock cost per collision.
-fn convergence(base: &CollisionSetup<f64>, out: &OutputDir) -> Result<()> {
-    let normal = base.normal_theory().map_err(|e| anyhow::anyhow!("{e}"))?;
-    let tangential = base
-        .tangential_theory()
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    let mut store = Storage::new();
-    let steps = [10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0];
-    // Phases off the step grid: a touch exactly on a step hits a boundary case of the core's
-    // contact-window weighting (docs/restitution.md), which is not what a user's dt buys.
-    let phases = [0.125, 0.375, 0.625, 0.875];
-    let (mut integ, mut spt, mut dt, mut de, mut db, mut cost) =
-        (vec![], vec![], vec![], vec![], vec![], vec![]);
-    println!(
-        "e = {:.7}, beta_0 = {:.7}; worst error over {} contact phases, speed 0.01",
-        normal.e,
-        tangential.beta_0,
-        phases.len()
-    );
-    println!(
-        "{:<4} {:>8} {:>10} {:>10} {:>10} {:>14}",
-        "int", "t_c/dt", "dt", "|de|", "|dbeta_0|", "us/collision"
-    );
-    for (code, integrator) in [
-        (0.0, Integrator::AdamsBashforth2),
-        (1.0, Integrator::VelocityVerlet),
-    ] {
-        for &n in &steps {
-            let mut s = *base;
-            s.integrator = integrator;
-            let s = s.with_steps_per_contact(n);
-            let (mut worst_e, mut worst_b) = (0.0f64, 0.0f64);
-            let start = Instant::now();
-            let mut runs = 0u32;
-            for &phase in &phases {
-                let head_on = Impact {
-                    phase,
-                    ..Impact::new(0.01, 1e6)
-                };
-                let sticking = Impact {
-                    phase,
-                    ..Impact::new(0.01, 1e4)
-                };
-                let oe = store.collide(&s, &head_on)?;
-                let ob = store.collide(&s, &sticking)?;
-                runs += 2;
-                worst_e = worst_e.max((oe.e - normal.e).abs());
-                worst_b = worst_b.max((ob.beta - tangential.beta_0).abs());
-            }
-            let us = start.elapsed().as_secs_f64() * 1e6 / runs as f64;
-            let name = if code == 0.0 { "ab2" } else { "vv" };
-            println!(
-                "{name:<4} {n:>8} {:>10.3e} {worst_e:>10.2e} {worst_b:>10.2e} {us:>14.1}",
-                s.dt
-            );
-            integ.push(code);
-            spt.push(n);
-            dt.push(s.dt);
-            de.push(worst_e);
-            db.push(worst_b);
-            cost.push(us);
-        }
-    }
-    let path = out.file("convergence.csv")?;
-    write_columns(
-        &path,
-        &[
-            "integrator",
-            "steps_per_contact",
-            "dt",
-            "e_error",
-            "beta0_error",
-            "us_per_collision",
-        ],
-        &[&integ, &spt, &dt, &de, &db, &cost],
-    )?;
-    println!(
-        "integrator column: 0 = ab2, 1 = vv; wrote {}",
-        path.display()
-    );
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -620,7 +586,7 @@ mod tests {
         let mut lines = csv.lines();
         assert_eq!(
             lines.next(),
-            Some("cot_gamma,beta_sim,beta_theory,e_sim,e_theory,slid")
+            Some("cot_gamma,beta_sim,beta_theory,beta_walton,e_sim,e_theory,slid")
         );
         assert_eq!(lines.count(), 5);
         assert!(std::fs::read_to_string(dir.join("beta.svg"))

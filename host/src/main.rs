@@ -5,6 +5,7 @@ mod bench;
 mod cli;
 mod coefficients;
 mod collide;
+mod collide_convergence;
 mod ladder;
 mod output;
 mod plot;
