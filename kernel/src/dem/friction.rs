@@ -92,14 +92,22 @@ struct Limit<R> {
 }
 
 impl<R: Real> Limit<R> {
+    /// mu |F_n(tau)| (mu max(F_n, 0) for the repulsive law). Never NaN: where the product
+    /// is (0 times an overflowed force, outside the float range a simulation can reach), the
+    /// limit is zero, so that the trial force is still clamped to something finite.
     fn at(&self, tau: R) -> R {
         let f = self.f0 + self.rate * tau;
-        self.mu
-            * if self.repulsive {
-                f.max(R::ZERO)
-            } else {
-                f.abs()
-            }
+        let f = if self.repulsive {
+            f.max(R::ZERO)
+        } else {
+            f.abs()
+        };
+        let l = self.mu * f;
+        if l >= R::ZERO {
+            l
+        } else {
+            R::ZERO
+        }
     }
 
     /// Where F_n = `level` (one of the kinks), if the rate is not zero.
