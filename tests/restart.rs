@@ -6,7 +6,8 @@
 use granshear_kernel::dem::observe::state_hash;
 use granshear_kernel::dem::{Frictional, Integrator, Scene, Sim};
 use granshear_kernel::rng::Rng;
-use granshear_tests::storage_for;
+use granshear_kernel::dem::sim::Clock;
+use granshear_tests::{storage_for, Storage};
 
 fn scene(integrator: Integrator) -> Scene<f64> {
     let mut s = Scene::<f64>::thesis();
@@ -50,6 +51,19 @@ fn a_resumed_run_is_bit_identical_to_a_straight_one() {
     }
 }
 
+/// The buffers and clock of `scene` after `steps` steps from seed 5.
+fn checkpoint(scene: &Scene<f64>, steps: u64) -> (Storage, Clock<f64>) {
+    let mut st = storage_for::<Frictional>(scene, 16);
+    let clock = {
+        let mut sim =
+            Sim::<f64, Frictional>::new(scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
+        sim.randomize(&mut Rng::new(5), 2.0).unwrap();
+        sim.run(steps).unwrap();
+        *sim.clock()
+    };
+    (st, clock)
+}
+
 /// A checkpoint's buffers come from a file: whatever they hold, `resume` and the steps after it
 /// return errors and never panic (the kernel checks everything its loops index with, and
 /// rebuilds the derived entry owners). Each trial corrupts one index of a valid checkpoint and
@@ -57,14 +71,7 @@ fn a_resumed_run_is_bit_identical_to_a_straight_one() {
 #[test]
 fn corrupted_checkpoints_are_refused_or_harmless_never_a_panic() {
     let scene = scene(Integrator::AdamsBashforth2);
-    let mut st = storage_for::<Frictional>(&scene, 16);
-    let clock = {
-        let mut sim =
-            Sim::<f64, Frictional>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
-        sim.randomize(&mut Rng::new(5), 2.0).unwrap();
-        sim.run(300).unwrap();
-        *sim.clock()
-    };
+    let (st, clock) = checkpoint(&scene, 300);
     let n = scene.discs() as u32;
     let mut rng = Rng::new(99);
     let (mut refused, mut ran) = (0, 0);
@@ -116,4 +123,47 @@ fn corrupted_checkpoints_are_refused_or_harmless_never_a_panic() {
     let err = Sim::<f64, Frictional>::resume(&scene, &st.cap, &mut reals, &mut indices, clock)
         .unwrap_err();
     assert!(err.to_string().contains("identities"), "{err}");
+}
+
+/// The physical state of a checkpoint is checked too (`Sim::resume`): a disc outside the box,
+/// one too fast for the step to resolve (half a diameter per step), a spin of more than a
+/// radian per step, a non-finite previous force or a negative time are each refused with a
+/// message, while the same state unchanged resumes.
+#[test]
+fn resumed_states_outside_the_box_or_too_fast_are_refused() {
+    let scene = scene(Integrator::AdamsBashforth2);
+    let (st, clock) = checkpoint(&scene, 50);
+    // reals: pos, vel, force, force_prev ([x, y] per disc slot), then spin, per capacity slot
+    let n = st.cap.particles;
+    let (vel, force_prev, spin) = (2 * n, 6 * n, 8 * n);
+    let v_max = 0.5 * scene.contact.diameter / scene.dt;
+    let cases: [(usize, f64, &str); 7] = [
+        (0, -1.0, "outside the box"),
+        (0, scene.width + 1.0, "outside the box"),
+        (1, 0.5 * scene.height, "outside the box"),
+        (1, f64::NAN, "outside the box"),
+        (vel, 1.01 * v_max, "half a diameter per step"),
+        (spin, 1.01 / scene.dt, "a radian per step"),
+        (force_prev, f64::INFINITY, "previous force"),
+    ];
+    let resume = |reals: &mut [f64], indices: &mut [u32], clock| {
+        Sim::<f64, Frictional>::resume(&scene, &st.cap, reals, indices, clock).map(|_| ())
+    };
+    let (mut reals, mut indices) = (st.reals.clone(), st.indices.clone());
+    assert!(resume(&mut reals, &mut indices, clock).is_ok());
+    for (at, value, expected) in cases {
+        let (mut reals, mut indices) = (st.reals.clone(), st.indices.clone());
+        reals[at] = value;
+        let err = resume(&mut reals, &mut indices, clock)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(expected), "reals[{at}] = {value}: {err}");
+    }
+    let mut late = clock;
+    late.time = -1.0;
+    let (mut reals, mut indices) = (st.reals.clone(), st.indices.clone());
+    let err = resume(&mut reals, &mut indices, late)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("time"), "{err}");
 }

@@ -43,15 +43,37 @@ pub enum Command {
     Ladder(crate::ladder::LadderArgs),
 }
 
+/// A failed command: the message and the exit status.
+#[derive(Debug)]
+pub struct Failure {
+    /// What went wrong.
+    pub message: String,
+    /// The process's exit status (1, or 128 + signal for a run stopped by a signal).
+    pub code: u8,
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Self {
+        Self { message, code: 1 }
+    }
+}
+
+/// A run's error as a failure: an interrupted run exits with 128 + the signal's number.
+fn run_failure(e: anyhow::Error) -> Failure {
+    let code = e
+        .downcast_ref::<crate::run::Interrupted>()
+        .map_or(1, |i| i.exit_code());
+    Failure {
+        message: format!("{e:#}"),
+        code,
+    }
+}
+
 /// Runs the chosen subcommand.
-pub fn dispatch(cli: Cli) -> Result<(), String> {
-    match cli.command {
-        None => crate::run::run_default()
-            .map(|_| ())
-            .map_err(|e| format!("{e:#}")),
-        Some(Command::Run(args)) => crate::run::run(&args)
-            .map(|_| ())
-            .map_err(|e| format!("{e:#}")),
+pub fn dispatch(cli: Cli) -> Result<(), Failure> {
+    let done = match cli.command {
+        None => return crate::run::run_default().map(|_| ()).map_err(run_failure),
+        Some(Command::Run(args)) => return crate::run::run(&args).map(|_| ()).map_err(run_failure),
         Some(Command::Plot(args)) => crate::plot::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Collide(args)) => crate::collide::run(&args).map_err(|e| format!("{e:#}")),
@@ -60,7 +82,8 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Walled(args)) => crate::walled::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Ladder(args)) => crate::ladder::run(&args).map_err(|e| format!("{e:#}")),
-    }
+    };
+    done.map_err(Failure::from)
 }
 
 #[cfg(test)]

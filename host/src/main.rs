@@ -23,9 +23,9 @@ fn main() -> std::process::ExitCode {
     let cli = cli::Cli::parse();
     match cli::dispatch(cli) {
         Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(err) => {
-            eprintln!("error: {err}");
-            std::process::ExitCode::FAILURE
+        Err(failure) => {
+            eprintln!("error: {}", failure.message);
+            std::process::ExitCode::from(failure.code)
         }
     }
 }

@@ -25,6 +25,25 @@ use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::{read_columns, write_columns};
 use crate::output::{dump, snapshot, spacetime};
 
+/// Every file and folder [`all`] writes into a run's folder.
+pub const OUTPUTS: [&str; 15] = [
+    "energy.svg",
+    "spacetime-nu.svg",
+    "spacetime-theta.svg",
+    "spacetime-ux.svg",
+    "spacetime-uy.svg",
+    "spacetime-omega.svg",
+    "spacetime-theta_rot.svg",
+    "profiles-late.svg",
+    "profiles-late.csv",
+    "snapshots",
+    "clusters.csv",
+    "clusters.svg",
+    "summary.txt",
+    "stress-late.csv",
+    "stress-late.svg",
+];
+
 /// Options of `granshear plot`.
 #[derive(Debug, Args)]
 pub struct PlotArgs {

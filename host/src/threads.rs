@@ -1,7 +1,18 @@
-//! The host's executor for the kernel's parallel step: a rayon thread pool.
+//! The host's executor for the kernel's parallel step: a rayon thread pool; and the one
+//! meaning of every command's `--threads N`: N worker threads, 0 for all cores.
 
 use granshear_kernel::dem::{Executor, Job};
 use rayon::prelude::*;
+
+/// The number of threads `--threads n` asks for: `n`, or all cores for 0.
+pub fn count(n: usize) -> anyhow::Result<usize> {
+    if n > 0 {
+        return Ok(n);
+    }
+    std::thread::available_parallelism()
+        .map(usize::from)
+        .map_err(|e| anyhow::anyhow!("--threads 0 (all cores): cannot count the cores: {e}"))
+}
 
 /// A pool of worker threads running the kernel's jobs.
 pub struct Pool {

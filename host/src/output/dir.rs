@@ -25,6 +25,39 @@ impl OutputDir {
         })
     }
 
+    /// The folder `path` for a command that writes the files and folders `names` (and nothing
+    /// else), checked before anything is created: if any of them exists, an error naming them
+    /// all unless `force`, and with `force` they are removed (an earlier run's files that this
+    /// one would not write again, such as its snapshots, must not be left beside the new
+    /// results). The folder is created only once the checks pass.
+    pub fn prepare(path: &Path, force: bool, names: &[&str]) -> Result<Self> {
+        if path.exists() && !path.is_dir() {
+            bail!("output path {} exists and is not a folder", path.display());
+        }
+        let taken: Vec<&str> = names
+            .iter()
+            .copied()
+            .filter(|n| path.join(n).symlink_metadata().is_ok())
+            .collect();
+        if !taken.is_empty() && !force {
+            bail!(
+                "{} already holds {}: choose another --out or pass --force to replace them",
+                path.display(),
+                taken.join(", ")
+            );
+        }
+        for name in taken {
+            let p = path.join(name);
+            let removed = if p.is_dir() {
+                std::fs::remove_dir_all(&p)
+            } else {
+                std::fs::remove_file(&p)
+            };
+            removed.with_context(|| format!("--force: cannot remove {}", p.display()))?;
+        }
+        Self::create(path, force)
+    }
+
     /// Checks up front that none of `names` exists (unless forced), so a command fails before
     /// doing any work rather than halfway through writing.
     pub fn claim(&self, names: &[&str]) -> Result<()> {

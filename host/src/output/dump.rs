@@ -79,6 +79,22 @@ impl DumpWriter {
         })
     }
 
+    /// Appends to an open file (a run continued from a checkpoint) named `path` in messages.
+    pub fn from_file(f: std::fs::File, path: &Path) -> Self {
+        Self {
+            w: BufWriter::new(f),
+            path: path.to_path_buf(),
+        }
+    }
+
+    /// The file, everything written so far handed to the operating system.
+    pub fn flushed_file(&mut self) -> Result<&std::fs::File> {
+        self.w
+            .flush()
+            .with_context(|| format!("cannot write {}", self.path.display()))?;
+        Ok(self.w.get_ref())
+    }
+
     /// Writes one frame and flushes it.
     pub fn write(&mut self, f: &Frame) -> Result<()> {
         self.write_inner(f)

@@ -17,7 +17,14 @@
 //!
 //! streaming and flushed as it goes (a run in progress can be plotted with `granshear plot`).
 //! At the end it draws the plots (see [`crate::plot`]). The model is dispatched once, at the top
-//! ([`simulate`] is generic over it).
+//! ([`drive::simulate`] is generic over it).
+//!
+//! A run writes `checkpoint.postcard` ([`crate::output::checkpoint`]) at its start, every
+//! `--checkpoint-every` simulated time and/or `--checkpoint-wall` seconds, when SIGINT or
+//! SIGTERM arrives (after the step in progress; then it exits with status 128 + the signal's
+//! number and says how to resume) and at its end. `--resume RUN` ([`resume`]) continues from
+//! it bit-identically: the output files are cut back to their lengths at the checkpoint and
+//! appended to, as if the run had never stopped.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -33,11 +40,20 @@ use granshear_kernel::dem::{Boundary, CapacityError, Frictional, Model, Parallel
 use granshear_kernel::rng::Rng;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::output::checkpoint::Checkpoint;
 use crate::output::dir::OutputDir;
 use crate::output::dump::{Disc, DumpWriter, Frame};
 use crate::scene::{self, Length, ModelKind, Resolved};
 use crate::threads::Pool;
+
+/// Every file and folder a run writes: [`RESULTS`], the plots, the checkpoint's temporary file.
+pub fn outputs() -> Vec<&'static str> {
+    RESULTS
+        .iter()
+        .chain(&crate::plot::OUTPUTS)
+        .chain(&["checkpoint.tmp"])
+        .copied()
+        .collect()
+}
 
 /// The files a run writes (besides the plots), refused if present unless `--force`.
 pub const RESULTS: [&str; 7] = [
@@ -77,37 +93,106 @@ pub const DEFAULT_LENGTH: f64 = 500.0;
 /// Options of `granshear run`.
 #[derive(Debug, Args, Clone)]
 pub struct RunArgs {
-    /// The scene file (TOML; see scenes/ and the README's "Scene files").
-    #[arg(value_name = "SCENE.toml")]
-    pub scene: PathBuf,
-    /// Results folder [default: runs/<scene name>].
+    /// The scene file (TOML; see scenes/ and the README's "Scene files"). Optional with
+    /// --resume (the checkpoint holds the scene); if given there, it must describe the same
+    /// scene, and every field that differs is named.
+    #[arg(value_name = "SCENE.toml", required_unless_present = "resume")]
+    pub scene: Option<PathBuf>,
+    /// Results folder [default: runs/<scene name>; with --resume, the run's own folder].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Run for this much simulated time instead of the scene's time.duration.
+    /// Run for this much simulated time instead of the scene's time.duration (with --resume:
+    /// this much more after the checkpoint).
     #[arg(long, value_name = "T", conflicts_with = "steps")]
     pub time: Option<f64>,
-    /// Run for this many steps instead of the scene's length.
+    /// Run for this many steps instead of the scene's length (with --resume: this many more
+    /// after the checkpoint).
     #[arg(long, value_name = "N")]
     pub steps: Option<u64>,
     /// Seed of the initial state instead of the scene's seed.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", conflicts_with = "resume")]
     pub seed: Option<u64>,
-    /// Overwrite the results of a previous run in the folder.
+    /// Overwrite the results of a previous run in the folder (and remove its files that this
+    /// run would not write again, such as old snapshots).
     #[arg(long)]
     pub force: bool,
-    /// Force-computation threads. 1 runs the kernel's serial step; more run its
-    /// parallel step on a thread pool. The results are bit-identical for any number (the same
-    /// forces summed in the same order), so this changes only the speed.
+    /// Force-computation threads (0 = all cores). 1 runs the kernel's serial step; more run
+    /// its parallel step on a thread pool. The results are bit-identical for any number (the
+    /// same forces summed in the same order), so this changes only the speed.
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub threads: usize,
     /// Skip the plots at the end (make them later with `granshear plot DIR`).
     #[arg(long)]
     pub no_plots: bool,
-    /// Continue from a checkpoint (the `checkpoint.postcard` every run writes at its end)
-    /// instead of a fresh start, for --time or --steps more, into a new results folder. The
-    /// scene file must describe the checkpoint's scene; the run continues bit-identically.
-    #[arg(long, value_name = "CHECKPOINT")]
+    /// Continue an interrupted or finished run from its checkpoint: RUN is its results folder
+    /// (or its checkpoint.postcard). Without --out the run continues in its own folder, its
+    /// files cut back to the checkpoint and appended to; with --out NEW, NEW receives a copy of
+    /// the run up to the checkpoint and the continuation. Without --time/--steps the run goes
+    /// on to its planned end. The continuation is bit-identical to a run that never stopped.
+    #[arg(long, value_name = "RUN")]
     pub resume: Option<PathBuf>,
+    /// Write a checkpoint every T units of simulated time (besides --checkpoint-wall).
+    #[arg(long, value_name = "T")]
+    pub checkpoint_every: Option<f64>,
+    /// Write a checkpoint every S seconds of wall-clock time (0: never; the checkpoints at the
+    /// start, the end and on SIGINT/SIGTERM are always written).
+    #[arg(long, value_name = "S", default_value_t = DEFAULT_CHECKPOINT_WALL)]
+    pub checkpoint_wall: f64,
+}
+
+/// Seconds of wall-clock time between checkpoints unless `--checkpoint-wall` says otherwise:
+/// at most five minutes of a run are lost to `kill -9` or a power cut.
+pub const DEFAULT_CHECKPOINT_WALL: f64 = 300.0;
+
+/// When a run writes checkpoints, besides its start, its end and a signal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Schedule {
+    /// Every this much simulated time.
+    pub every_time: Option<f64>,
+    /// Every this long in wall-clock time.
+    pub every_wall: Option<Duration>,
+}
+
+impl Default for Schedule {
+    fn default() -> Self {
+        Self {
+            every_time: None,
+            every_wall: Some(Duration::from_secs_f64(DEFAULT_CHECKPOINT_WALL)),
+        }
+    }
+}
+
+impl Schedule {
+    /// The schedule of the command line, checked.
+    pub fn from_args(args: &RunArgs) -> Result<Self> {
+        let every_time = match args.checkpoint_every {
+            Some(t) if !(t.is_finite() && t > 0.0) => {
+                bail!("--checkpoint-every {t}: must be a positive number of time units")
+            }
+            t => t,
+        };
+        let w = args.checkpoint_wall;
+        if !(w.is_finite() && w >= 0.0) {
+            bail!("--checkpoint-wall {w}: must be a number of seconds >= 0 (0: never)");
+        }
+        Ok(Self {
+            every_time,
+            every_wall: (w > 0.0).then(|| Duration::from_secs_f64(w)),
+        })
+    }
+}
+
+/// How a run is carried out (everything but the scene and the folder).
+#[derive(Debug, Clone, Copy)]
+pub struct Options {
+    /// Overwrite an earlier run's results.
+    pub force: bool,
+    /// Force-computation threads (>= 1).
+    pub threads: usize,
+    /// Draw the plots at the end.
+    pub plots: bool,
+    /// When to write checkpoints.
+    pub checkpoints: Schedule,
 }
 
 /// What a finished run measured.
@@ -123,22 +208,27 @@ pub struct Summary {
     pub particle_steps_per_second: f64,
 }
 
-/// `granshear run SCENE.toml ...`.
+/// `granshear run SCENE.toml ...` and `granshear run --resume RUN ...`.
 pub fn run(args: &RunArgs) -> Result<Summary> {
-    let mut r = scene::load(&args.scene)?;
+    let opts = Options {
+        force: args.force,
+        threads: crate::threads::count(args.threads)?,
+        plots: !args.no_plots,
+        checkpoints: Schedule::from_args(args)?,
+    };
+    if let Some(from) = &args.resume {
+        return resume::resume(from, args, &opts);
+    }
+    let Some(path) = &args.scene else {
+        bail!("granshear run needs a scene file (or --resume RUN)");
+    };
+    let mut r = scene::load(path)?;
     apply_overrides(&mut r, args)?;
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| Path::new("runs").join(&r.name));
-    execute_from(
-        &r,
-        &out,
-        args.force,
-        args.threads,
-        !args.no_plots,
-        args.resume.as_deref(),
-    )
+    execute_with(&r, &out, &opts)
 }
 
 /// `granshear` without arguments: the embedded thesis-shear scene for [`DEFAULT_LENGTH`] into
@@ -165,27 +255,27 @@ pub fn run_default() -> Result<Summary> {
 }
 
 fn apply_overrides(r: &mut Resolved, args: &RunArgs) -> Result<()> {
-    if let Some(t) = args.time {
-        if !(t.is_finite() && t > 0.0) {
-            return Err(anyhow!(
-                "--time {t}: must be a positive number of time units"
-            ));
-        }
-        r.length = Length::Time(t);
-    }
-    if let Some(n) = args.steps {
-        r.length = Length::Steps(n);
+    if let Some(length) = length_override(args)? {
+        r.length = length;
     }
     if let Some(s) = args.seed {
         r.seed = s;
     }
-    if args.threads == 0 {
-        return Err(anyhow!("--threads 0: must be at least 1"));
-    }
     Ok(())
 }
 
-/// Runs a resolved scene into `out` from a fresh start.
+/// The length --time or --steps asks for, checked.
+fn length_override(args: &RunArgs) -> Result<Option<Length>> {
+    if let Some(t) = args.time {
+        if !(t.is_finite() && t > 0.0) {
+            bail!("--time {t}: must be a positive number of time units");
+        }
+        return Ok(Some(Length::Time(t)));
+    }
+    Ok(args.steps.map(Length::Steps))
+}
+
+/// Runs a resolved scene into `out` from a fresh start, with the default checkpoint schedule.
 pub fn execute(
     r: &Resolved,
     out: &Path,
@@ -193,27 +283,44 @@ pub fn execute(
     threads: usize,
     plots: bool,
 ) -> Result<Summary> {
-    execute_from(r, out, force, threads, plots, None)
+    let opts = Options {
+        force,
+        threads,
+        plots,
+        checkpoints: Schedule::default(),
+    };
+    execute_with(r, out, &opts)
 }
 
-/// Runs a resolved scene into `out`, from a fresh start or from the checkpoint `resume`.
-pub fn execute_from(
-    r: &Resolved,
-    out: &Path,
-    force: bool,
-    threads: usize,
-    plots: bool,
-    resume: Option<&Path>,
-) -> Result<Summary> {
-    let dir = OutputDir::create(out, force)?;
-    dir.claim(&RESULTS)?;
-    std::fs::write(dir.file("scene.toml")?, r.to_toml())
-        .with_context(|| format!("cannot write {}", out.join("scene.toml").display()))?;
+/// Runs a resolved scene into `out` from a fresh start.
+pub fn execute_with(r: &Resolved, out: &Path, opts: &Options) -> Result<Summary> {
+    let dir = OutputDir::prepare(out, opts.force, &outputs()).map_err(|e| {
+        if out.join("checkpoint.postcard").exists() {
+            anyhow!(
+                "{e:#}; or continue the run there with `granshear run --resume {}`",
+                out.display()
+            )
+        } else {
+            e
+        }
+    })?;
+    write_scene(&dir, r)?;
     let summary = match r.model {
-        ModelKind::Frictional => simulate::<Frictional>(r, &dir, threads, resume)?,
-        ModelKind::Smooth => simulate::<Smooth>(r, &dir, threads, resume)?,
+        ModelKind::Frictional => drive::simulate::<Frictional>(r, &dir, opts, None)?,
+        ModelKind::Smooth => drive::simulate::<Smooth>(r, &dir, opts, None)?,
     };
-    if plots {
+    finish(out, opts, summary)
+}
+
+/// The resolved scene into the folder's scene.toml.
+fn write_scene(dir: &OutputDir, r: &Resolved) -> Result<()> {
+    let path = dir.file("scene.toml")?;
+    std::fs::write(&path, r.to_toml()).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// The plots and the closing line of a finished run.
+fn finish(out: &Path, opts: &Options, summary: Summary) -> Result<Summary> {
+    if opts.plots {
         crate::plot::all(out).context("making the plots")?;
     }
     eprintln!(
@@ -227,197 +334,15 @@ pub fn execute_from(
     Ok(summary)
 }
 
-/// The run loop for model `M`, its forces on `threads` threads (1: the serial step),
-/// from a fresh start or from the checkpoint `resume`; ends by writing a checkpoint.
-pub fn simulate<M: Model>(
-    r: &Resolved,
-    dir: &OutputDir,
-    threads: usize,
-    resume: Option<&Path>,
-) -> Result<Summary> {
-    let size = r.capacity.storage::<M>();
-    let (mut reals, mut indices, resumed_clock) = match resume {
-        Some(path) => {
-            let ck = Checkpoint::load(path)?;
-            if ck.model != M::NAME {
-                bail!(
-                    "{}: a {} checkpoint, but the scene's model is {}",
-                    path.display(),
-                    ck.model,
-                    M::NAME
-                );
-            }
-            if ck.scene != r.scene || ck.capacity != r.capacity {
-                bail!(
-                    "{}: the checkpoint's scene or capacity differs from scene {}: resume with the scene file the checkpoint was made with",
-                    path.display(),
-                    r.name
-                );
-            }
-            (ck.reals, ck.indices, Some(ck.clock))
-        }
-        None => (vec![0.0f64; size.reals], vec![0u32; size.indices], None),
-    };
-    let parallel_size = Parallel::<f64>::storage(&r.capacity);
-    let (mut preals, mut pindices) = if threads > 1 {
-        (
-            vec![0.0f64; parallel_size.reals],
-            vec![0u32; parallel_size.indices],
-        )
-    } else {
-        (Vec::new(), Vec::new())
-    };
-    let mut parallel = if threads > 1 {
-        let pool = Pool::new(threads).map_err(|e| anyhow!(e))?;
-        let par = Parallel::new(&r.capacity, &mut preals, &mut pindices, 4 * threads)
-            .map_err(|e| anyhow!("parallel storage: {e}"))?;
-        Some((pool, par))
-    } else {
-        None
-    };
-    let mut sim = match resumed_clock {
-        Some(clock) => {
-            Sim::<f64, M>::resume(&r.scene, &r.capacity, &mut reals, &mut indices, clock)
-                .map_err(|e| anyhow!("checkpoint of scene {}: {e}", r.name))?
-        }
-        None => {
-            let mut sim = Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut indices)
-                .map_err(|e| anyhow!("scene {}: {e}", r.name))?;
-            sim.randomize(&mut Rng::new(r.seed), r.temperature)
-                .map_err(|e| scene::init_error(&r.name, e))?;
-            sim
-        }
-    };
-
-    let dt = r.scene.dt;
-    let total = r.length.steps(dt);
-    let o = &r.outputs;
-    let (e_every, p_every, s_every, d_every) = (
-        every(o.energy_interval, dt),
-        every(o.profile_interval, dt),
-        every(o.profile_sample_interval, dt),
-        every(o.dump_interval, dt),
-    );
-    let mut w = Writers {
-        energy: csv_writer(dir, "energy.csv", &ENERGY_COLUMNS)?,
-        profiles: csv_writer(
-            dir,
-            "profiles.csv",
-            &["t", "y", "nu", "ux", "uy", "theta", "omega", "theta_rot"],
-        )?,
-        stress: csv_writer(
-            dir,
-            "stress.csv",
-            &[
-                "t", "y", "pxx", "pxy", "pyx", "pyy", "pxx_kin", "pxy_kin", "pyy_kin",
-            ],
-        )?,
-        contacts: csv_writer(dir, "contacts.csv", &CONTACT_COLUMNS)?,
-        dump: DumpWriter::create(&dir.file("dump.lammpstrj")?)?,
-    };
-    let slabs = o.slabs;
-    let mut profile_buffer = vec![0.0f64; ProfileSums::<f64>::buffer_len(slabs)];
-    let mut sums = ProfileSums::from_buffer(&mut profile_buffer, slabs)
-        .ok_or_else(|| anyhow!("profile storage for {slabs} slabs"))?;
-    let mut stress_buffer = vec![0.0f64; StressSums::<f64>::buffer_len(slabs)];
-    let mut stress = StressSums::from_buffer(&mut stress_buffer, slabs)
-        .ok_or_else(|| anyhow!("stress storage for {slabs} slabs"))?;
-    let mut coordination = vec![0u32; r.scene.discs()];
-    let s = &r.scene;
-    let i_over_m = s.inertia / s.mass;
-
-    row(&mut w.energy, "energy.csv", &energy_row(&sim))?;
-    w.energy.flush()?;
-    contacts_row(&mut w.contacts, &sim, &mut coordination)?;
-    w.dump.write(&frame(&sim))?;
-    let mut progress = Progress::new(total, s.particles);
-    let mut interval_start = sim.clock().time;
-    let start = Instant::now();
-    for step in 1..=total {
-        let stepped = match &mut parallel {
-            Some((pool, par)) => sim.step_parallel(par, pool),
-            None => sim.step(),
-        };
-        stepped.map_err(|e| step_error(r, e, sim.clock().time))?;
-        if step.is_multiple_of(s_every) {
-            sums.accumulate(&sim);
-            stress.accumulate(&sim);
-        }
-        if step.is_multiple_of(e_every) || step == total {
-            let er = energy_row(&sim);
-            row(&mut w.energy, "energy.csv", &er)?;
-            w.energy.flush()?;
-            contacts_row(&mut w.contacts, &sim, &mut coordination)?;
-            progress.update(step, er[0], Some(er[3]));
-        } else if step.is_multiple_of(2048) {
-            progress.update(step, sim.clock().time, None);
-        }
-        if step.is_multiple_of(p_every) && sums.snapshots > 0 {
-            let t_now = sim.clock().time;
-            let t_mid = 0.5 * (interval_start + t_now);
-            for k in 0..slabs {
-                let sl = sums.slab(k, s.width, s.height, s.contact.diameter, i_over_m);
-                row(
-                    &mut w.profiles,
-                    "profiles.csv",
-                    &[
-                        t_mid,
-                        sl.y,
-                        sl.nu,
-                        sl.ux,
-                        sl.uy,
-                        sl.theta,
-                        sl.omega,
-                        sl.theta_rot,
-                    ],
-                )?;
-            }
-            w.profiles.flush()?;
-            for k in 0..slabs {
-                let p = stress.slab(k, s.width, s.height, s.mass);
-                row(
-                    &mut w.stress,
-                    "stress.csv",
-                    &[
-                        t_mid,
-                        p.y,
-                        p.xx,
-                        p.xy,
-                        p.yx,
-                        p.yy,
-                        p.kinetic[0],
-                        p.kinetic[1],
-                        p.kinetic[2],
-                    ],
-                )?;
-            }
-            w.stress.flush()?;
-            sums.clear();
-            stress.clear();
-            interval_start = t_now;
-        }
-        if step.is_multiple_of(d_every) || step == total {
-            w.dump.write(&frame(&sim))?;
-        }
-    }
-    progress.finish();
-    let seconds = start.elapsed().as_secs_f64();
-    // The last use of `sim`: its buffers are free for the checkpoint from here on.
-    let clock = *sim.clock();
-    Checkpoint::new(M::NAME, r.scene, r.capacity, clock, reals, indices)
-        .save(&dir.file("checkpoint.postcard")?)?;
-    Ok(Summary {
-        steps: total,
-        time: clock.time,
-        seconds,
-        particle_steps_per_second: s.particles as f64 * total as f64 / seconds.max(1e-9),
-    })
-}
-
+mod drive;
+mod interrupt;
 mod progress;
+mod record;
+mod resume;
 mod rows;
 #[cfg(test)]
 mod tests;
 
+pub use interrupt::Interrupted;
 use progress::{step_error, Progress};
-use rows::{contacts_row, csv_writer, energy_row, every, frame, row, Writers};
+use rows::{contacts_row, energy_row, every, frame, row};

@@ -7,27 +7,6 @@ pub(super) fn every(interval: f64, dt: f64) -> u64 {
     ((interval / dt).round() as u64).max(1)
 }
 
-pub(super) struct Writers {
-    pub(super) energy: csv::Writer<std::fs::File>,
-    pub(super) profiles: csv::Writer<std::fs::File>,
-    pub(super) stress: csv::Writer<std::fs::File>,
-    pub(super) contacts: csv::Writer<std::fs::File>,
-    pub(super) dump: DumpWriter,
-}
-
-pub(super) fn csv_writer(
-    dir: &OutputDir,
-    name: &str,
-    header: &[&str],
-) -> Result<csv::Writer<std::fs::File>> {
-    let path = dir.file(name)?;
-    let mut w = csv::Writer::from_path(&path)
-        .with_context(|| format!("cannot create {}", path.display()))?;
-    w.write_record(header)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(w)
-}
-
 pub(super) fn row(w: &mut csv::Writer<std::fs::File>, name: &str, values: &[f64]) -> Result<()> {
     w.write_record(values.iter().map(|v| v.to_string()))
         .with_context(|| format!("cannot write {name}"))

@@ -29,50 +29,100 @@ fn tmp(name: &str) -> PathBuf {
     p
 }
 
+/// `granshear run ARGS...` as the command line parses it.
+fn parse(args: &[&str]) -> RunArgs {
+    use clap::Parser;
+    let argv = ["granshear", "run"].iter().chain(args).copied();
+    match crate::cli::Cli::try_parse_from(argv).unwrap().command {
+        Some(crate::cli::Command::Run(a)) => a,
+        other => panic!("{other:?}"),
+    }
+}
+
+fn lcm(a: u64, b: u64) -> u64 {
+    let gcd = |mut a: u64, mut b: u64| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    a / gcd(a, b) * b
+}
+
+/// The run's data files, read.
+fn data(out: &Path) -> Vec<Vec<u8>> {
+    record::DATA
+        .iter()
+        .map(|f| std::fs::read(out.join(f)).unwrap())
+        .collect()
+}
+
 #[test]
 fn a_run_resumed_from_its_checkpoint_ends_where_a_straight_run_ends() {
-    let last_energy = |out: &Path| {
-        let text = std::fs::read_to_string(out.join("energy.csv")).unwrap();
-        text.lines().last().unwrap().to_string()
-    };
-    let r3 = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
-    let n = r3.length.steps(r3.scene.dt);
-    let twice = TINY.replace("duration = 3.0", &format!("steps = {}", 2 * n));
-    let r6 = scene::from_text("tiny.toml", &twice, "tiny").unwrap();
+    // The first run ends on a step where every output is due, so that its closing rows (the
+    // energy row and dump frame written at a run's last step) are rows of the straight run too.
+    let text = TINY.replace("dt_over_tc = 0.02", "dt = 0.001");
+    let mut r3 = scene::from_text("tiny.toml", &text, "tiny").unwrap();
+    let (dt, o) = (r3.scene.dt, r3.outputs);
+    let n = [
+        o.energy_interval,
+        o.profile_interval,
+        o.profile_sample_interval,
+        o.dump_interval,
+    ]
+    .map(|t| every(t, dt))
+    .into_iter()
+    .fold(1, lcm);
+    assert!(n < 20_000, "{n}");
+    r3.length = Length::Steps(n);
+    let mut r6 = r3.clone();
+    r6.length = Length::Steps(2 * n);
     let (straight, first, second) = (tmp("straight"), tmp("first"), tmp("second"));
     execute(&r6, &straight, false, 1, false).unwrap();
     execute(&r3, &first, false, 1, false).unwrap();
-    // The same scene (dt, box, ...), n more steps from the checkpoint after n steps.
-    let summary = execute_from(
-        &r3,
-        &second,
-        false,
-        1,
-        false,
-        Some(&first.join("checkpoint.postcard")),
-    )
+    // n more steps from the checkpoint after n steps, into a new folder: the whole run there,
+    // byte for byte (the files of the first n steps copied, the rest appended).
+    let steps = n.to_string();
+    let (f, s) = (first.display().to_string(), second.display().to_string());
+    let summary = run(&parse(&[
+        "--resume",
+        &f,
+        "--steps",
+        &steps,
+        "--out",
+        &s,
+        "--no-plots",
+    ]))
     .unwrap();
     assert_eq!(summary.steps, n);
-    assert_eq!(last_energy(&second), last_energy(&straight));
-    // A checkpoint of another scene is refused with a message.
-    let other = scene::from_text(
-        "tiny.toml",
-        &TINY.replace("width = 30.0", "width = 31.0"),
-        "tiny",
-    )
-    .unwrap();
-    let err = execute_from(
-        &other,
-        &tmp("other"),
-        false,
-        1,
-        false,
-        Some(&first.join("checkpoint.postcard")),
-    )
-    .unwrap_err()
-    .to_string();
-    assert!(err.contains("differs from scene"), "{err}");
-    for d in [straight, first, second] {
+    for (k, (a, b)) in data(&second).iter().zip(data(&straight)).enumerate() {
+        assert!(*a == b, "the resumed {} differs", record::DATA[k]);
+    }
+    // the first run is complete: a resume without a new length is refused
+    let err = format!("{:#}", run(&parse(&["--resume", &f])).unwrap_err());
+    assert!(
+        err.contains("is complete") && err.contains("--time"),
+        "{err}"
+    );
+    // A scene file beside the checkpoint must be its scene; each differing field is named.
+    let dir = tmp("other");
+    std::fs::create_dir_all(&dir).unwrap();
+    let other = dir.join("other.toml");
+    let text = TINY
+        .replace("width = 30.0", "width = 31.0")
+        .replace("seed = 3", "seed = 4");
+    std::fs::write(&other, text).unwrap();
+    let o = other.display().to_string();
+    let err = format!(
+        "{:#}",
+        run(&parse(&[&o, "--resume", &f, "--steps", "9"])).unwrap_err()
+    );
+    assert!(
+        err.contains("box.width: 30.0 in the checkpoint, 31.0 in the file")
+            && err.contains("seed: 3 in the checkpoint, 4 in the file"),
+        "{err}"
+    );
+    for d in [straight, first, second, dir] {
         std::fs::remove_dir_all(d).ok();
     }
 }
@@ -242,17 +292,12 @@ fn a_bad_scene_fails_before_anything_is_written() {
     let scene = dir.join("bad.toml");
     std::fs::write(&scene, "[contact]\nk_n = -1.0\n").unwrap();
     let out = dir.join("out");
-    let args = RunArgs {
-        scene: scene.clone(),
-        out: Some(out.clone()),
-        time: None,
-        steps: None,
-        seed: None,
-        force: false,
-        threads: 1,
-        no_plots: true,
-        resume: None,
-    };
+    let args = parse(&[
+        &scene.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+        "--no-plots",
+    ]);
     let e = format!("{:#}", run(&args).unwrap_err());
     assert!(
         e.contains("bad.toml") && e.contains("line 2") && e.contains("contact.k_n"),

@@ -588,6 +588,12 @@ impl SceneFile {
             outputs,
             capacity,
         };
+        // The memory the state needs, before the kernel's checks allocate it.
+        match resolved.model {
+            ModelKind::Frictional => resolved.storage::<Frictional>(),
+            ModelKind::Smooth => resolved.storage::<Smooth>(),
+        }
+        .with_context(|| format!("{file}: the scene is too large"))?;
         // The kernel's checks, mapped to keys.
         resolved
             .check_with_kernel()
@@ -596,10 +602,12 @@ impl SceneFile {
     }
 }
 
+mod diff;
 mod errors;
 mod resolved;
 #[cfg(test)]
 mod tests;
 
+pub use diff::differences;
 pub use errors::init_error;
 use errors::kernel_setup_error;

@@ -2,14 +2,43 @@
 //! contact times), and the scene written back as TOML.
 
 use super::*;
+use granshear_kernel::dem::storage::StorageSize;
+
+/// The most memory the simulation state of one run may take (its two kernel buffers), in
+/// bytes: 4 GiB, more than a million-disc shear cell needs and within the memory of the
+/// machines this is meant for; a scene beyond it is refused before anything is allocated.
+pub const MAX_STATE_BYTES: u64 = 4 << 30;
 
 impl Resolved {
+    /// The kernel's buffer sizes for model `M`, checked: no overflow, and at most
+    /// [`MAX_STATE_BYTES`] in all (the message names the keys that set the size).
+    pub fn storage<M: Model>(&self) -> anyhow::Result<StorageSize> {
+        let c = &self.capacity;
+        let keys = format!(
+            "particles.count = {} (+ wall discs: {} in all), capacity.neighbours = {}, capacity.cells = {}",
+            self.scene.particles, c.particles, c.neighbours, c.cells
+        );
+        let size = c
+            .try_storage::<M>()
+            .map_err(|e| anyhow::anyhow!("{}: {keys}: {e}", self.name))?;
+        let bytes = size.reals as u128 * 8 + size.indices as u128 * 4;
+        if bytes > u128::from(MAX_STATE_BYTES) {
+            anyhow::bail!(
+                "{}: {keys}: the simulation state would take {:.2} GiB, more than the limit of {} GiB",
+                self.name,
+                bytes as f64 / f64::from(1u32 << 30),
+                MAX_STATE_BYTES >> 30
+            );
+        }
+        Ok(size)
+    }
+
     pub(super) fn check_with_kernel(&self) -> Result<(), SetupError> {
         fn try_new<M: Model>(r: &Resolved) -> Result<(), SetupError> {
             // Sim::new checks the scene against the capacity; the buffers it needs are sized
             // from the capacity, so this allocates what a run would.
             r.scene.validate()?;
-            let size = r.capacity.storage::<M>();
+            let size = r.capacity.try_storage::<M>()?;
             let mut reals = vec![0.0f64; size.reals];
             let mut idx = vec![0u32; size.indices];
             Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut idx).map(|_| ())

@@ -54,8 +54,23 @@ impl Capacity {
     }
 
     /// The buffer sizes this capacity needs for model `M`. A `const fn`, so an embedded caller
-    /// can size static arrays with it.
+    /// can size static arrays with it. A capacity whose sizes overflow `usize` (see
+    /// [`try_storage`](Self::try_storage)) gets `usize::MAX` for both, which no buffer
+    /// reaches, so [`Sim::new`](super::Sim::new) refuses it with a
+    /// [`CapacityError::Storage`].
     pub const fn storage<M: Model>(&self) -> StorageSize {
+        match self.try_storage::<M>() {
+            Ok(size) => size,
+            Err(_) => StorageSize {
+                reals: usize::MAX,
+                indices: usize::MAX,
+            },
+        }
+    }
+
+    /// The buffer sizes this capacity needs for model `M`, or [`CapacityError::Overflow`] if
+    /// they do not fit in `usize`.
+    pub const fn try_storage<M: Model>(&self) -> Result<StorageSize, CapacityError> {
         // The neighbour-list rebuild uses a pair list as scratch of length n.
         let neighbours = if self.neighbours > 0 {
             self.neighbours
@@ -70,14 +85,48 @@ impl Capacity {
         this.storage_exact::<M>()
     }
 
-    const fn storage_exact<M: Model>(&self) -> StorageSize {
+    /// reals = n (8 + 3 rot) + 2 rot P, indices = 3 n + 2 (cells + 1) + 2 (n + 1) + 3 P with
+    /// P = n K entries per list, every operation checked.
+    const fn storage_exact<M: Model>(&self) -> Result<StorageSize, CapacityError> {
+        let overflow = Err(CapacityError::Overflow {
+            particles: self.particles,
+            neighbours: self.neighbours,
+            cells: self.cells,
+        });
         let n = self.particles;
         let rot = if M::ROTATION { 1 } else { 0 };
-        let reals = n * (TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) + rot * 2 * self.pairs();
+        let Some(pairs) = n.checked_mul(self.neighbours) else {
+            return overflow;
+        };
+        let Some(per_disc) = n.checked_mul(TRANSLATIONAL_ARRAYS + rot * ROTATIONAL_ARRAYS) else {
+            return overflow;
+        };
+        let Some(histories) = pairs.checked_mul(2 * rot) else {
+            return overflow;
+        };
+        let Some(reals) = per_disc.checked_add(histories) else {
+            return overflow;
+        };
         // identity, the rebuild's order, cell members, free and wall cell starts, two CSR row
         // starts, two pair lists, the current list's row of each entry
-        let indices = 3 * n + 2 * (self.cells + 1) + 2 * (n + 1) + 3 * self.pairs();
-        StorageSize { reals, indices }
+        let Some(cells) = self.cells.checked_add(1) else {
+            return overflow;
+        };
+        let (Some(cell_starts), Some(discs), Some(lists)) =
+            (cells.checked_mul(2), n.checked_mul(5), pairs.checked_mul(3))
+        else {
+            return overflow;
+        };
+        let Some(a) = discs.checked_add(2) else {
+            return overflow;
+        };
+        let Some(b) = a.checked_add(cell_starts) else {
+            return overflow;
+        };
+        let Some(indices) = b.checked_add(lists) else {
+            return overflow;
+        };
+        Ok(StorageSize { reals, indices })
     }
 }
 
@@ -107,6 +156,15 @@ pub enum CapacityError {
         /// Entries per particle.
         capacity: usize,
     },
+    /// The capacity's buffer sizes do not fit in `usize` ([`Capacity::try_storage`]).
+    Overflow {
+        /// The particle capacity.
+        particles: usize,
+        /// Entries per particle.
+        neighbours: usize,
+        /// The cell capacity.
+        cells: usize,
+    },
     /// A buffer handed to the kernel is shorter than [`Capacity::storage`] says.
     Storage {
         /// Which buffer: "reals" or "indices".
@@ -132,6 +190,14 @@ impl core::fmt::Display for CapacityError {
             Self::Neighbours { particle, capacity } => write!(
                 f,
                 "particle {particle} has more than {capacity} neighbours within the cutoff; raise the neighbour capacity"
+            ),
+            Self::Overflow {
+                particles,
+                neighbours,
+                cells,
+            } => write!(
+                f,
+                "a capacity of {particles} discs, {neighbours} neighbours per disc and {cells} cells needs buffers larger than the address space"
             ),
             Self::Storage {
                 buffer,

@@ -151,8 +151,9 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     /// The checks of [`resume`](Self::resume): everything the hot loops index with must be in
     /// range (the identities a permutation, the current neighbour list well formed: rows
     /// increasing and within the capacity, every entry (i, j) with i < j < n, no two wall
-    /// discs, at most the capacity per row). The rows' entry owners are derived data and are
-    /// rebuilt here rather than trusted.
+    /// discs, at most the capacity per row), and the physical state (`validate`'s module doc:
+    /// finite, inside the box, below the speed bound). The rows' entry owners are derived data
+    /// and are rebuilt here rather than trusted.
     fn check_resumed(&mut self) -> Result<(), SetupError> {
         let bad = |what| Err(SetupError::BadCheckpoint { what });
         let (n, free) = (self.n, self.free);
@@ -168,6 +169,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 _ => return bad("the disc identities are not a permutation of the particles"),
             }
         }
+        self.check_physical()?;
         if !self.clock.list_valid {
             return Ok(());
         }
@@ -459,5 +461,6 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
 mod contacts;
 mod rebuild;
 mod step;
+mod validate;
 
 use rebuild::fill_owners;
