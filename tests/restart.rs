@@ -4,9 +4,9 @@
 //! integrator's previous forces are all in the saved state.
 
 use granshear_kernel::dem::observe::state_hash;
+use granshear_kernel::dem::sim::Clock;
 use granshear_kernel::dem::{Frictional, Integrator, Scene, Sim};
 use granshear_kernel::rng::Rng;
-use granshear_kernel::dem::sim::Clock;
 use granshear_tests::{storage_for, Storage};
 
 fn scene(integrator: Integrator) -> Scene<f64> {

@@ -96,14 +96,29 @@ fn finished(out: Output, what: &str) -> String {
     err
 }
 
-/// The uninterrupted run into `dir/straight`, and how long it took.
+/// The uninterrupted run into `dir/straight`, and how long it takes with the checkpoints of
+/// the interrupted runs.
 fn straight(base: &Path, scene: &str) -> (PathBuf, Duration) {
     let out = base.join("straight");
-    let t = Instant::now();
-    let o = granshear(&run_args(&[scene, "--out", out.to_str().unwrap()]))
+    // checkpoints only at the start and the end: the schedule must not matter
+    let args = [
+        "run",
+        "--no-plots",
+        "--checkpoint-wall",
+        "0",
+        scene,
+        "--out",
+    ];
+    let o = granshear(&[&args[..], &[out.to_str().unwrap()]].concat())
         .output()
         .unwrap();
     finished(o, "the straight run");
+    let timed = base.join("timed");
+    let t = Instant::now();
+    let o = granshear(&run_args(&[scene, "--out", timed.to_str().unwrap()]))
+        .output()
+        .unwrap();
+    finished(o, "the timed run");
     (out, t.elapsed())
 }
 

@@ -320,3 +320,33 @@ fn the_run_is_reproducible_from_its_seed() {
     std::fs::remove_dir_all(&a).unwrap();
     std::fs::remove_dir_all(&b).unwrap();
 }
+
+#[test]
+fn checkpoints_do_not_change_the_results() {
+    let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    let files = |every_time: Option<f64>| {
+        let out = tmp(&format!("schedule{}", every_time.is_some()));
+        let opts = Options {
+            force: false,
+            threads: 1,
+            plots: false,
+            checkpoints: Schedule {
+                every_time,
+                every_wall: None,
+            },
+        };
+        execute_with(&r, &out, &opts).unwrap();
+        let all = (
+            data(&out),
+            std::fs::read(out.join("checkpoint.postcard")).unwrap(),
+        );
+        std::fs::remove_dir_all(&out).ok();
+        all
+    };
+    // a checkpoint every 7 steps (dt = 0.02 t_c) against only the first and the last
+    let (a, b) = (files(Some(7.0 * r.scene.dt)), files(None));
+    for (k, (x, y)) in a.0.iter().zip(&b.0).enumerate() {
+        assert!(x == y, "{} differs", record::DATA[k]);
+    }
+    assert!(a.1 == b.1, "the final checkpoints differ");
+}

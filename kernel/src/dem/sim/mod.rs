@@ -160,14 +160,29 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         if self.clock.list > 1 {
             return bad("the clock's current list is neither 0 nor 1");
         }
-        // Identities: a permutation of 0..free (cell_of is scratch here, marked per identity).
+        // Identities: a permutation of 0..free. `cell_of` holds the last rebuild's order
+        // (values < n); each identity is marked in its top bit, which is cleared again, so the
+        // state is left exactly as saved and a run resumed at any step stays bit-identical.
+        const MARK: u32 = 1 << 31;
         let seen = &mut self.b.cell_of[..free];
-        seen.fill(0);
+        if seen.iter().any(|&c| c & MARK != 0) {
+            return bad("the rebuild order holds values beyond any disc index");
+        }
+        let mut permutation = true;
         for &id in &self.b.id[..free] {
             match seen.get_mut(id as usize) {
-                Some(s) if *s == 0 => *s = 1,
-                _ => return bad("the disc identities are not a permutation of the particles"),
+                Some(s) if *s & MARK == 0 => *s |= MARK,
+                _ => {
+                    permutation = false;
+                    break;
+                }
             }
+        }
+        for s in seen.iter_mut() {
+            *s &= !MARK;
+        }
+        if !permutation {
+            return bad("the disc identities are not a permutation of the particles");
         }
         self.check_physical()?;
         if !self.clock.list_valid {
