@@ -1,4 +1,5 @@
-//! Output folders: created on demand, existing results protected unless `--force`.
+//! Output folders: created at the first file written (a command that fails on its arguments
+//! leaves no empty folder), existing results protected unless `--force`.
 
 use anyhow::{bail, Context, Result};
 use std::path::{Path, PathBuf};
@@ -11,14 +12,13 @@ pub struct OutputDir {
 }
 
 impl OutputDir {
-    /// Creates `path` (and its parents) if needed. With `force = false`, files that already exist
-    /// are never overwritten: [`OutputDir::file`] refuses them.
+    /// The folder `path`, created (with its parents) by the first [`OutputDir::file`]. With
+    /// `force = false`, files that already exist are never overwritten: [`OutputDir::file`]
+    /// refuses them.
     pub fn create(path: &Path, force: bool) -> Result<Self> {
         if path.exists() && !path.is_dir() {
             bail!("output path {} exists and is not a folder", path.display());
         }
-        std::fs::create_dir_all(path)
-            .with_context(|| format!("cannot create output folder {}", path.display()))?;
         Ok(OutputDir {
             path: path.to_path_buf(),
             force,
@@ -48,6 +48,7 @@ impl OutputDir {
         }
         for name in taken {
             let p = path.join(name);
+            // only what this command writes is removed
             let removed = if p.is_dir() {
                 std::fs::remove_dir_all(&p)
             } else {
@@ -79,8 +80,11 @@ impl OutputDir {
         Ok(())
     }
 
-    /// The path of output file `name`; an error if it exists and overwriting is not forced.
+    /// The path of output file `name` (the folder created if needed); an error if it exists and
+    /// overwriting is not forced.
     pub fn file(&self, name: &str) -> Result<PathBuf> {
+        std::fs::create_dir_all(&self.path)
+            .with_context(|| format!("cannot create output folder {}", self.path.display()))?;
         let p = self.path.join(name);
         if p.exists() && !self.force {
             bail!(

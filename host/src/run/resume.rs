@@ -98,7 +98,7 @@ pub(super) fn resume(from: &Path, args: &RunArgs, opts: &Options) -> Result<Summ
     } else {
         let dir = OutputDir::prepare(&out, opts.force, &outputs())?;
         for (file, len) in &ck.run.files {
-            copy_prefix(&run_dir.join(file), &out.join(file), *len)?;
+            copy_prefix(&run_dir.join(file), &dir.file(file)?, *len)?;
         }
         dir
     };

@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::output::table::read_columns;
+use clap::Parser;
 
 const TINY: &str = r#"
 name = "tiny"
@@ -31,7 +32,6 @@ fn tmp(name: &str) -> PathBuf {
 
 /// `granshear run ARGS...` as the command line parses it.
 fn parse(args: &[&str]) -> RunArgs {
-    use clap::Parser;
     let argv = ["granshear", "run"].iter().chain(args).copied();
     match crate::cli::Cli::try_parse_from(argv).unwrap().command {
         Some(crate::cli::Command::Run(a)) => a,
@@ -349,4 +349,101 @@ fn checkpoints_do_not_change_the_results() {
         assert!(x == y, "{} differs", record::DATA[k]);
     }
     assert!(a.1 == b.1, "the final checkpoints differ");
+}
+
+/// Every file under `dir` with its contents.
+fn contents(dir: &Path) -> std::collections::BTreeMap<PathBuf, Vec<u8>> {
+    let mut all = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                all.insert(p.clone(), std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    all
+}
+
+#[test]
+fn a_folder_with_earlier_outputs_is_refused_and_force_leaves_none_of_them() {
+    let mut r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    r.length = Length::Steps(300);
+    let out = tmp("users");
+    std::fs::create_dir_all(out.join("snapshots")).unwrap();
+    std::fs::write(out.join("summary.txt"), "my notes").unwrap();
+    std::fs::write(out.join("energy.svg"), "<svg/>").unwrap();
+    let stale = out.join("snapshots/t0000099.00.svg");
+    std::fs::write(&stale, "<svg/>").unwrap();
+    let before = contents(&out);
+    let err = format!("{:#}", execute(&r, &out, false, 1, true).unwrap_err());
+    assert!(
+        err.contains("energy.svg, snapshots, summary.txt") && err.contains("--force"),
+        "{err}"
+    );
+    assert!(contents(&out) == before, "a refused run changed the folder");
+    execute(&r, &out, true, 1, true).unwrap();
+    assert!(!stale.exists(), "--force left the earlier run's snapshot");
+    assert_ne!(std::fs::read(out.join("summary.txt")).unwrap(), b"my notes");
+    // a folder holding a run names the resume command
+    let err = format!("{:#}", execute(&r, &out, false, 1, false).unwrap_err());
+    assert!(
+        err.contains(&format!("granshear run --resume {}", out.display())),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn a_failed_resume_leaves_the_folder_as_it_was() {
+    let mut r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    r.length = Length::Steps(300);
+    let out = tmp("failed-resume");
+    execute(&r, &out, false, 1, false).unwrap();
+    let o = out.display().to_string();
+    let scene_file = out.join("other.toml");
+    std::fs::write(&scene_file, TINY.replace("count = 200", "count = 201")).unwrap();
+    let before = contents(&out);
+    let new = tmp("failed-resume-new");
+    let n = new.display().to_string();
+    let s = scene_file.display().to_string();
+    for (args, expected) in [
+        (vec!["--resume", &o], "is complete"),
+        (
+            vec![&s, "--resume", &o, "--steps", "5"],
+            "particles.count: 200 in the checkpoint, 201 in the file",
+        ),
+        (
+            vec!["--resume", &o, "--steps", "5", "--out", &o, "--time", "1"],
+            "cannot be used with",
+        ),
+        (vec!["--resume", &n], "no checkpoint"),
+    ] {
+        let err = match crate::cli::Cli::try_parse_from(
+            ["granshear", "run"].iter().chain(&args).copied(),
+        ) {
+            Err(e) => e.to_string(),
+            Ok(_) => format!("{:#}", run(&parse(&args)).unwrap_err()),
+        };
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(contents(&out) == before, "{args:?} changed the folder");
+        assert!(!new.exists(), "{args:?} created {n}");
+    }
+    // a damaged checkpoint: refused, and nothing else changes
+    let ck = out.join("checkpoint.postcard");
+    let mut bytes = std::fs::read(&ck).unwrap();
+    let k = bytes.len() / 2;
+    bytes[k] ^= 0x10;
+    std::fs::write(&ck, &bytes).unwrap();
+    let before = contents(&out);
+    let err = format!(
+        "{:#}",
+        run(&parse(&["--resume", &o, "--steps", "5", "--out", &n])).unwrap_err()
+    );
+    assert!(err.contains("checksum mismatch"), "{err}");
+    assert!(contents(&out) == before && !new.exists());
+    std::fs::remove_dir_all(&out).ok();
 }
