@@ -16,7 +16,7 @@ use crate::threads::Pool;
 #[derive(Debug, Args)]
 pub struct BenchArgs {
     /// Steps to time per configuration.
-    #[arg(long, default_value_t = 20_000)]
+    #[arg(long, default_value_t = 20_000, value_parser = crate::limits::count::<u64>(0, 1_000_000_000, "steps per configuration"))]
     pub steps: u64,
     /// Neighbour-list skin (sigma units).
     #[arg(long, default_value_t = 0.25)]
@@ -24,42 +24,66 @@ pub struct BenchArgs {
     /// Initial temperature theta = <|c|^2>.
     #[arg(long, default_value_t = 1.0)]
     pub theta: f64,
-    /// Box side (sigma units); the disc count is scaled with the area to keep the thesis's
-    /// area fraction (5,000 discs at 180).
-    #[arg(long, default_value_t = 180.0)]
+    /// Box side (sigma units, at most 2000); the disc count is scaled with the area to keep
+    /// the thesis's area fraction (5,000 discs at 180).
+    #[arg(long, default_value_t = 180.0, value_parser = crate::limits::real(0.0, 2000.0, "the disc count grows with its square"))]
     pub side: f64,
-    /// Only this model (frictional or smooth).
-    #[arg(long)]
-    pub model: Option<String>,
-    /// Only this integrator (ab2 or vv).
-    #[arg(long)]
-    pub integrator: Option<String>,
-    /// Worker threads for the force computation (0: the serial step; any
-    /// number >= 1 gives bit-identical results, and equal to 0's).
-    #[arg(long, default_value_t = 0)]
+    /// Only this model.
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// Only this integrator.
+    #[arg(long, value_enum)]
+    pub integrator: Option<IntegratorArg>,
+    /// Force-computation threads (0 = all cores): 1 runs the serial step, more the parallel
+    /// step on a pool; the results are bit-identical for any number.
+    #[arg(long, default_value_t = 1)]
     pub threads: usize,
+}
+
+/// `--model`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModelArg {
+    /// Rotation, tangential spring, Coulomb friction.
+    Frictional,
+    /// No rotation, no tangential force.
+    Smooth,
+}
+
+/// `--integrator`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum IntegratorArg {
+    /// Adams-Bashforth-2 (the thesis's).
+    Ab2,
+    /// Velocity Verlet.
+    Vv,
 }
 
 /// Runs the benchmark and prints one line per configuration.
 pub fn run(args: &BenchArgs) -> Result<(), String> {
-    for (integrator, name) in [
-        (Integrator::AdamsBashforth2, "ab2"),
-        (Integrator::VelocityVerlet, "vv"),
+    let threads = crate::threads::count(args.threads).map_err(|e| format!("{e:#}"))?;
+    for (integrator, arg, name) in [
+        (Integrator::AdamsBashforth2, IntegratorArg::Ab2, "ab2"),
+        (Integrator::VelocityVerlet, IntegratorArg::Vv, "vv"),
     ] {
-        if args.integrator.as_deref().is_some_and(|i| i != name) {
+        if args.integrator.is_some_and(|i| i != arg) {
             continue;
         }
-        if args.model.as_deref().is_none_or(|m| m == Frictional::NAME) {
-            one::<Frictional>(args, integrator, name)?;
+        if args.model.is_none_or(|m| m == ModelArg::Frictional) {
+            one::<Frictional>(args, threads, integrator, name)?;
         }
-        if args.model.as_deref().is_none_or(|m| m == Smooth::NAME) {
-            one::<Smooth>(args, integrator, name)?;
+        if args.model.is_none_or(|m| m == ModelArg::Smooth) {
+            one::<Smooth>(args, threads, integrator, name)?;
         }
     }
     Ok(())
 }
 
-fn one<M: Model>(args: &BenchArgs, integrator: Integrator, name: &str) -> Result<(), String> {
+fn one<M: Model>(
+    args: &BenchArgs,
+    threads: usize,
+    integrator: Integrator,
+    name: &str,
+) -> Result<(), String> {
     let mut scene = Scene::<f64>::thesis();
     scene.integrator = integrator;
     scene.skin = args.skin;
@@ -77,7 +101,7 @@ fn one<M: Model>(args: &BenchArgs, integrator: Integrator, name: &str) -> Result
     sim.randomize(&mut Rng::new(1), args.theta)
         .map_err(|e| format!("bench initial state: {e}"))?;
     let parallel_size = Parallel::<f64>::storage(&cap);
-    let (mut pr, mut pi) = if args.threads > 0 {
+    let (mut pr, mut pi) = if threads > 1 {
         (
             vec![0.0; parallel_size.reals],
             vec![0; parallel_size.indices],
@@ -85,9 +109,9 @@ fn one<M: Model>(args: &BenchArgs, integrator: Integrator, name: &str) -> Result
     } else {
         (Vec::new(), Vec::new())
     };
-    let mut parallel = if args.threads > 0 {
-        let pool = Pool::new(args.threads)?;
-        let par = Parallel::new(&cap, &mut pr, &mut pi, 4 * args.threads)
+    let mut parallel = if threads > 1 {
+        let pool = Pool::new(threads)?;
+        let par = Parallel::new(&cap, &mut pr, &mut pi, 4 * threads)
             .map_err(|e| format!("bench parallel storage: {e}"))?;
         Some((pool, par))
     } else {
@@ -104,10 +128,10 @@ fn one<M: Model>(args: &BenchArgs, integrator: Integrator, name: &str) -> Result
     }
     let secs = start.elapsed().as_secs_f64();
     let rate = scene.particles as f64 * args.steps as f64 / secs;
-    let threads = if args.threads == 0 {
-        String::new()
+    let threads = if threads > 1 {
+        format!(" ({threads} threads)")
     } else {
-        format!(" ({} threads)", args.threads)
+        String::new()
     };
     println!(
         "{} {name}{threads}: particle-steps/s: {rate:.4e}  ({} steps in {secs:.2} s, {} rebuilds, {:.1} contacts/step, hash {:#018x})",

@@ -9,12 +9,12 @@
 //! throughout, 1: slid throughout). `--convergence` instead tabulates the error in e and beta_0
 //! against dt for both integrators, with the cost per collision (`convergence.csv`).
 //!
-//! The contact law comes from flags or from the `[contact]` table of a scene file
-//! (`--scene`): keys `k_n`, `eta_n` (or `e`, a target normal restitution from which eta_n is
-//! derived), `k_t`, `eta_t`, `mu`, and optionally `normal_force = "linear" | "repulsive"`.
-//! Missing keys take the thesis's values; k_t and eta_t default to k_n/4 and eta_n/2 (3.24).
+//! The contact law comes from flags or from a scene file (`--scene`, read by the same reader
+//! as `granshear run`: its `[contact]` table, and the disc's mass and inertia from
+//! `[particles]`, the integrator from the top level). Missing values take the thesis's; k_t and
+//! eta_t default to k_n/4 and eta_n/2 (3.24).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
@@ -31,9 +31,9 @@ use crate::output::table::write_columns;
 /// Options of `granshear collide`.
 #[derive(Debug, Args)]
 pub struct CollideArgs {
-    /// Scene file (TOML) whose `[contact]` table gives k_n, eta_n or e, k_t, eta_t, mu
-    /// (and optionally normal_force = "linear" | "repulsive"); conflicts with the contact flags.
-    #[arg(long, value_name = "SCENE.toml", conflicts_with_all = ["k_n", "eta_n", "e", "k_t", "eta_t", "mu", "repulsive"])]
+    /// Scene file (TOML, as for `granshear run`) whose contact law, disc mass and inertia and
+    /// integrator are used; conflicts with the contact, inertia and integrator flags.
+    #[arg(long, value_name = "SCENE.toml", conflicts_with_all = ["k_n", "eta_n", "e", "k_t", "eta_t", "mu", "repulsive", "inertia", "integrator"])]
     pub scene: Option<PathBuf>,
     /// Normal spring stiffness k_n [default: 3000, thesis (3.24)].
     #[arg(long)]
@@ -65,8 +65,8 @@ pub struct CollideArgs {
     /// Time integrator.
     #[arg(long, value_enum, default_value_t = IntegratorArg::Ab2)]
     pub integrator: IntegratorArg,
-    /// Time steps per contact time t_c (dt = t_c / this; at least 10).
-    #[arg(long, default_value_t = 1000.0)]
+    /// Time steps per contact time t_c (dt = t_c / this; at least 10, at most 100000).
+    #[arg(long, default_value_t = 1000.0, value_parser = crate::limits::real(9.999, 1e5, "steps of one two-body collision"))]
     pub steps_per_contact: f64,
     /// Contact-point relative speed |G| of the impacts. The line of centres turns by ~0.03 rad
     /// at speed 1, which moves beta by ~0.02 (docs/restitution.md); at 0.01 it does not matter.
@@ -78,8 +78,8 @@ pub struct CollideArgs {
     /// Largest cot(gamma) (near head-on).
     #[arg(long, default_value_t = 10.0)]
     pub cot_max: f64,
-    /// Number of log-spaced impacts from --cot-min to --cot-max.
-    #[arg(long, default_value_t = 60)]
+    /// Number of log-spaced impacts from --cot-min to --cot-max (at most 10000).
+    #[arg(long, default_value_t = 60, value_parser = crate::limits::count::<usize>(1, 10_000, "each point is a DEM collision"))]
     pub points: usize,
     /// Output folder.
     #[arg(long, default_value = "out/collide")]
@@ -136,55 +136,6 @@ impl ContactInput {
         }
     }
 
-    /// Reads the `[contact]` table of a scene file.
-    fn from_scene(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read scene file {}", path.display()))?;
-        Self::from_toml(&text).with_context(|| format!("scene file {}", path.display()))
-    }
-
-    fn from_toml(text: &str) -> Result<Self> {
-        let doc: toml::Table = text.parse().context("not valid TOML")?;
-        let Some(contact) = doc.get("contact") else {
-            bail!("no [contact] table (expected keys k_n, eta_n or e, k_t, eta_t, mu)");
-        };
-        let Some(t) = contact.as_table() else {
-            bail!("`contact` must be a table ([contact])");
-        };
-        let num = |key: &str| -> Result<Option<f64>> {
-            match t.get(key) {
-                None => Ok(None),
-                Some(toml::Value::Float(x)) => Ok(Some(*x)),
-                Some(toml::Value::Integer(n)) => Ok(Some(*n as f64)),
-                Some(other) => bail!(
-                    "[contact] key `{key}` must be a number, found {} `{other}`",
-                    other.type_str()
-                ),
-            }
-        };
-        let repulsive = match t.get("normal_force") {
-            None => false,
-            Some(toml::Value::String(s)) if s == "linear" => false,
-            Some(toml::Value::String(s)) if s == "repulsive" => true,
-            Some(other) => bail!(
-                "[contact] key `normal_force` must be \"linear\" or \"repulsive\", found `{other}`"
-            ),
-        };
-        let input = Self {
-            k_n: num("k_n")?,
-            eta_n: num("eta_n")?,
-            e: num("e")?,
-            k_t: num("k_t")?,
-            eta_t: num("eta_t")?,
-            mu: num("mu")?,
-            repulsive,
-        };
-        if input.e.is_some() && input.eta_n.is_some() {
-            bail!("[contact] gives both `e` and `eta_n`: give one (eta_n is derived from e)");
-        }
-        Ok(input)
-    }
-
     /// The kernel's contact parameters: thesis defaults, eta_n from e if asked.
     fn params(&self) -> Result<ContactParams<f64>> {
         let mut p = ContactParams::<f64>::thesis();
@@ -216,26 +167,32 @@ impl ContactInput {
     }
 }
 
-/// Runs `granshear collide`.
-pub fn run(a: &CollideArgs) -> Result<()> {
-    let input = match &a.scene {
-        Some(path) => ContactInput::from_scene(path)?,
-        None => ContactInput::from_args(a),
-    };
-    let contact = input.params()?;
+/// The collision setup of the flags or of the scene file, with dt = t_c / --steps-per-contact.
+fn setup(a: &CollideArgs) -> Result<CollisionSetup<f64>> {
     if !(a.steps_per_contact >= 10.0 && a.steps_per_contact.is_finite()) {
         bail!(
             "--steps-per-contact must be at least 10 (dt <= t_c/10), got {}",
             a.steps_per_contact
         );
     }
-    if !(a.inertia > 0.0 && a.inertia.is_finite()) {
-        bail!("--inertia must be a positive number, got {}", a.inertia);
-    }
-    let mut setup = CollisionSetup::<f64>::thesis(a.integrator.kernel(), 50.0);
-    setup.contact = contact;
-    setup.inertia = a.inertia;
-    let setup = setup.with_steps_per_contact(a.steps_per_contact);
+    let setup = match &a.scene {
+        Some(path) => CollisionSetup::from_scene(&crate::scene::load(path)?.scene),
+        None => {
+            if !(a.inertia > 0.0 && a.inertia.is_finite()) {
+                bail!("--inertia must be a positive number, got {}", a.inertia);
+            }
+            let mut setup = CollisionSetup::<f64>::thesis(a.integrator.kernel(), 50.0);
+            setup.contact = ContactInput::from_args(a).params()?;
+            setup.inertia = a.inertia;
+            setup
+        }
+    };
+    Ok(setup.with_steps_per_contact(a.steps_per_contact))
+}
+
+/// Runs `granshear collide`.
+pub fn run(a: &CollideArgs) -> Result<()> {
+    let setup = setup(a)?;
     let normal = setup
         .normal_theory()
         .map_err(|e| anyhow::anyhow!("normal restitution: {e}"))?;
@@ -565,25 +522,21 @@ fn convergence(base: &CollisionSetup<f64>, out: &OutputDir) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::Path;
 
     #[test]
-    fn scene_contact_table_is_read_with_defaults() {
-        let c = ContactInput::from_toml("[contact]\nk_n = 3000\neta_n = 3.0\nmu = 0.2\n")
-            .unwrap()
-            .params()
-            .unwrap();
+    fn the_contact_flags_take_the_thesis_defaults_and_a_target_e_sets_eta_n() {
+        let mut a = args(Path::new("unused"));
+        a.k_n = Some(3000.0);
+        a.mu = Some(0.2);
+        let c = setup(&a).unwrap().contact;
         assert_eq!(
             (c.k_n, c.eta_n, c.k_t, c.eta_t, c.mu),
             (3000.0, 3.0, 750.0, 1.5, 0.2)
         );
-    }
-
-    #[test]
-    fn a_target_e_sets_eta_n() {
-        let c = ContactInput::from_toml("[contact]\ne = 0.85\n")
-            .unwrap()
-            .params()
-            .unwrap();
+        a.e = Some(0.85);
+        let c = setup(&a).unwrap().contact;
+        // eta_n = 4.0017 gives e = 0.85 for the reduced mass 1/2 (README, thesis-e085)
         assert!((c.eta_n - 4.001745).abs() < 1e-5);
         assert!((c.eta_t - c.eta_n / 2.0).abs() < 1e-15);
     }
@@ -632,32 +585,37 @@ mod tests {
     }
 
     #[test]
-    fn a_scene_file_drives_the_run_and_a_bad_one_names_file_and_key() {
+    fn a_scene_file_is_read_as_a_run_reads_it() {
         let dir = std::env::temp_dir().join(format!("granshear-scene-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         let scene = dir.join("scene.toml");
-        std::fs::write(&scene, "[contact]\nk_n = 3000\ne = 0.85\nmu = 0.2\n").unwrap();
+        let text = "[particles]\ninertia = 0.1\n[contact]\nk_n = 3000\ne = 0.85\nmu = 0.3\n";
+        std::fs::write(&scene, text).unwrap();
         let mut a = args(&dir.join("out"));
         a.scene = Some(scene.clone());
-        run(&a).unwrap();
-        std::fs::write(&scene, "[contact]\nk_t = true\n").unwrap();
-        a.force = true;
-        let err = format!("{:#}", run(&a).unwrap_err());
-        assert!(err.contains("scene.toml") && err.contains("`k_t`"), "{err}");
+        let s = setup(&a).unwrap();
+        let run = crate::scene::load(&scene).unwrap().scene;
+        assert_eq!((s.contact, s.inertia, s.mass), (run.contact, 0.1, run.mass));
+        run_collide_ok(&a);
+        // the run's checks: a wrong type, an unknown key, each named with file and line
+        for (bad, key) in [
+            ("[contact]\nk_t = true\n", "k_t"),
+            ("[contact]\nk_nn = 1.0\n", "k_nn"),
+            ("[contact]\nmu = -1.0\n", "contact.mu"),
+        ] {
+            std::fs::write(&scene, bad).unwrap();
+            let err = format!("{:#}", setup(&a).unwrap_err());
+            assert!(
+                err.contains("scene.toml") && err.contains(key),
+                "{bad}: {err}"
+            );
+        }
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
-    #[test]
-    fn errors_name_the_key() {
-        let err = |s: &str| format!("{:#}", ContactInput::from_toml(s).unwrap_err());
-        assert!(err("[contact]\nk_n = \"big\"\n").contains("`k_n`"));
-        assert!(err("[contact]\ne = 0.8\neta_n = 3\n").contains("`e` and `eta_n`"));
-        assert!(err("[scene]\nn = 1\n").contains("[contact]"));
-        assert!(err("[contact]\nnormal_force = \"sticky\"\n").contains("normal_force"));
-        let bad = ContactInput::from_toml("[contact]\nmu = -1\n")
-            .unwrap()
-            .params();
-        assert!(format!("{:#}", bad.unwrap_err()).contains("mu"));
+    fn run_collide_ok(a: &CollideArgs) {
+        run(a).unwrap();
+        assert!(a.out.join("collide.csv").exists());
     }
 }

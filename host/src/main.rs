@@ -6,6 +6,7 @@ mod cli;
 mod coefficients;
 mod collide;
 mod ladder;
+mod limits;
 mod output;
 mod plot;
 mod plot_stress;

@@ -269,7 +269,8 @@ fn energy(dir: &Path) -> Result<()> {
             title: "kinetic energy of the discs (thesis fig. 4.3)",
             x_label: "t",
             y_label: "E",
-            log_y: true,
+            // a gas that never moves (at rest between still walls) has no log scale
+            log_y: e.get("e_total").iter().any(|&v| v > 0.0 && v.is_finite()),
         },
         &series,
     )

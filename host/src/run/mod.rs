@@ -103,11 +103,16 @@ pub struct RunArgs {
     pub out: Option<PathBuf>,
     /// Run for this much simulated time instead of the scene's time.duration (with --resume:
     /// this much more after the checkpoint).
-    #[arg(long, value_name = "T", conflicts_with = "steps")]
+    #[arg(
+        long,
+        value_name = "T",
+        conflicts_with = "steps",
+        allow_hyphen_values = true
+    )]
     pub time: Option<f64>,
     /// Run for this many steps instead of the scene's length (with --resume: this many more
     /// after the checkpoint).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = crate::limits::at_least(1))]
     pub steps: Option<u64>,
     /// Seed of the initial state instead of the scene's seed.
     #[arg(long, value_name = "S", conflicts_with = "resume")]

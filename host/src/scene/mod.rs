@@ -598,6 +598,14 @@ impl SceneFile {
         resolved
             .check_with_kernel()
             .map_err(|e| kernel_setup_error(&at, self, e, &resolved))?;
+        match resolved.wall_speed() {
+            Err(why) => bail!(at.err("boundary.speed", &b.speed, "1", &why)),
+            Ok(Some(warning)) => eprintln!(
+                "warning: {}",
+                at.err("boundary.speed", &b.speed, "1", &warning)
+            ),
+            Ok(None) => {}
+        }
         Ok(resolved)
     }
 }

@@ -49,6 +49,45 @@ impl Resolved {
         }
     }
 
+    /// Whether the wall speed U can be resolved: `Err` (refused) if the wall moves more than
+    /// half a diameter per step (|U| dt > sigma / 2), or if its bumps pass a disc in less
+    /// than a contact time (sigma / U < t_c of a wall contact: the bumps no longer grip the
+    /// gas, so the walls stop heating it); a warning if an impact at U compresses a contact by
+    /// more than a tenth of a diameter (the undamped peak overlap U / omega_0 = U t_c / pi
+    /// with omega_0 = pi / t_c, an upper estimate for the damped contact).
+    pub fn wall_speed(&self) -> Result<Option<String>, String> {
+        let s = &self.scene;
+        let sigma = s.contact.diameter;
+        let u = match s.boundary {
+            Boundary::Walls(w) => w.speed,
+            Boundary::LeesEdwards { speed } => speed,
+        }
+        .abs();
+        if u.is_nan() || u * s.dt > 0.5 * sigma {
+            return Err(format!(
+                "the wall moves {:.3e} diameters per step (U dt / sigma, dt = {:.3e}); at most 0.5 can be resolved",
+                u * s.dt / sigma,
+                s.dt
+            ));
+        }
+        let Some(t_c) = self.wall_contact().map(|c| c.t_c) else {
+            return Ok(None);
+        };
+        if u > 0.0 && sigma / u < t_c {
+            return Err(format!(
+                "the wall bumps pass a disc in sigma / U = {:.4} time units, less than the contact time t_c = {t_c:.4} of a wall contact: the contacts cannot follow (keep U below sigma / t_c = {:.4})",
+                sigma / u,
+                sigma / t_c
+            ));
+        }
+        let overlap = u * t_c / std::f64::consts::PI / sigma;
+        Ok((overlap > 0.1).then(|| {
+            format!(
+                "impacts at the wall speed compress a contact by up to U t_c / pi = {overlap:.3} diameters (more than 0.1): the linear contact law is stretched; lower boundary.speed or raise contact.k_n"
+            )
+        }))
+    }
+
     /// Restitution and contact time of a particle pair (reduced mass m/2).
     pub fn pair_contact(&self) -> Option<NormalContact<f64>> {
         let c = &self.scene.contact;

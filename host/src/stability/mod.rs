@@ -130,7 +130,7 @@ pub struct DispersionArgs {
     #[arg(long, default_value_t = 2.0)]
     pub ky_max: f64,
     /// Number of k_y points.
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = 400, value_parser = crate::limits::count::<u32>(2, 100_000, "rows of the table, each an eigenproblem"))]
     pub points: u32,
     #[command(flatten)]
     pub common: Common,
@@ -146,7 +146,7 @@ pub struct KyGrid {
     #[arg(long, default_value_t = 1.0)]
     pub ky_max: f64,
     /// Cells along k_y.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub ny: usize,
 }
 
@@ -163,7 +163,7 @@ pub struct BandEArgs {
     #[arg(long, default_value_t = 0.995)]
     pub e_max: f64,
     /// Cells along e.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     #[command(flatten)]
     pub ky: KyGrid,
@@ -184,7 +184,7 @@ pub struct BandNuArgs {
     #[arg(long, default_value_t = 0.6)]
     pub nu_max: f64,
     /// Cells along nu0.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     #[command(flatten)]
     pub ky: KyGrid,
@@ -211,10 +211,10 @@ pub struct MapArgs {
     #[arg(long, default_value_t = 0.6)]
     pub nu_max: f64,
     /// Cells along e.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     /// Cells along nu0.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub ny: usize,
     #[command(flatten)]
     pub common: Common,
@@ -236,10 +236,10 @@ pub struct KelvinArgs {
     #[arg(long, default_value_t = 0.3)]
     pub ky_max: f64,
     /// Cells along k_x0.
-    #[arg(long, default_value_t = 128)]
+    #[arg(long, default_value_t = 128, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     /// Cells along k_y0.
-    #[arg(long, default_value_t = 128)]
+    #[arg(long, default_value_t = 128, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub ny: usize,
     /// Sample strains a t (comma-separated).
     #[arg(long, value_delimiter = ',', default_value = "0,1,2,4,8")]
@@ -284,13 +284,13 @@ pub struct ChannelArgs {
     #[arg(long, default_value_t = 0.995)]
     pub e_max: f64,
     /// Points along e.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, value_parser = crate::limits::count::<usize>(2, 100_000, "rows of the table"))]
     pub points: usize,
     /// Largest k_y scanned for bands.
     #[arg(long, default_value_t = 2.0)]
     pub ky_max: f64,
     /// k_y scan points.
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = 400, value_parser = crate::limits::count::<u32>(2, 100_000, "rows of the table, each an eigenproblem"))]
     pub ky_points: u32,
     /// Channel height to compare with (the DEM's Delta).
     #[arg(long, default_value_t = 180.0)]
@@ -362,60 +362,28 @@ fn csv_done(mut w: csv::Writer<std::fs::File>, path: &Path) -> Result<(), String
 }
 
 fn threads(c: &Common) -> usize {
-    if c.threads > 0 {
-        c.threads
-    } else {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    }
+    crate::threads::count(c.threads).unwrap_or(1)
 }
 
-/// Most indices handed to a thread at a time by [`par_map`].
-const BLOCK: usize = 64;
-
-/// `out[i] = f(i)` for i in 0..n on `threads` threads. The threads take blocks of consecutive
-/// indices (at most `BLOCK`, and at least 8 blocks per thread) from a shared counter until none
-/// are left, so a thread that drew cheap items takes more of them (the Kelvin cells' cost varies
-/// ~10x across the map; contiguous halves left one core idle for a third of the run).
-/// Bit-identical for any thread count, since each value is computed on its own and stored at
-/// its index.
+/// `out[i] = f(i)` for i in 0..n on a rayon pool of `threads` threads (work stealing balances
+/// the Kelvin cells, whose cost varies ~10x across the map). Bit-identical for any thread
+/// count, since each value is computed on its own and stored at its index; a panic in `f`
+/// propagates to the caller (no cell is ever left at a default value).
 fn par_map<T, F>(n: usize, threads: usize, f: F) -> Vec<T>
 where
-    T: Send + Default + Clone,
-    F: Fn(usize) -> T + Sync,
+    T: Send,
+    F: Fn(usize) -> T + Sync + Send,
 {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    let next = AtomicUsize::new(0);
-    let block = (n / (8 * threads.max(1))).clamp(1, BLOCK);
-    let mut out = vec![T::default(); n];
-    let parts: Vec<Vec<(usize, Vec<T>)>> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..threads.max(1))
-            .map(|_| {
-                let (f, next) = (&f, &next);
-                s.spawn(move || {
-                    let mut mine = Vec::new();
-                    loop {
-                        let start = next.fetch_add(block, Ordering::Relaxed);
-                        if start >= n {
-                            break;
-                        }
-                        let end = (start + block).min(n);
-                        mine.push((start, (start..end).map(f).collect()));
-                    }
-                    mine
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().unwrap_or_default())
-            .collect()
-    });
-    for (start, vals) in parts.into_iter().flatten() {
-        for (o, v) in out[start..].iter_mut().zip(vals) {
-            *o = v;
-        }
+    use rayon::prelude::*;
+    let run = || (0..n).into_par_iter().map(&f).collect();
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+    {
+        Ok(pool) => pool.install(run),
+        // no new threads to be had: rayon's global pool
+        Err(_) => run(),
     }
-    out
 }
 
 fn centre(lo: f64, hi: f64, n: usize, i: usize) -> f64 {

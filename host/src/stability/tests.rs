@@ -177,3 +177,14 @@ fn bad_user_input_is_an_error_not_a_panic() {
     assert!(base(0.12, 0.798, &common).unwrap_err().contains("theta0"));
     assert!(check_grid("e", 1.0, 0.5, 10).is_err());
 }
+
+#[test]
+fn a_panicking_cell_stops_the_map_instead_of_leaving_a_default() {
+    let caught = std::panic::catch_unwind(|| {
+        par_map(101, 3, |i| {
+            assert!(i != 50, "cell 50 fails");
+            i as f64
+        })
+    });
+    assert!(caught.is_err(), "the panic of a cell was swallowed");
+}

@@ -59,8 +59,8 @@ pub struct SteadyArgs {
     /// Channel height Delta (walls at +-Delta/2).
     #[arg(long, default_value_t = 180.0)]
     pub height: f64,
-    /// Points of the output grid from -Delta/2 to Delta/2.
-    #[arg(long, default_value_t = 181)]
+    /// Points of the output grid from -Delta/2 to Delta/2 (2 to 100000).
+    #[arg(long, default_value_t = 181, value_parser = crate::limits::count::<usize>(2, 100_000, "rows of steady.csv"))]
     pub points: usize,
     /// Solver: quadrature (6.20) or shooting on (6.16).
     #[arg(long, value_enum, default_value_t = SolverArg::Quadrature)]
