@@ -137,11 +137,11 @@ pub struct RunArgs {
     #[arg(long, value_name = "RUN")]
     pub resume: Option<PathBuf>,
     /// Write a checkpoint every T units of simulated time (besides --checkpoint-wall).
-    #[arg(long, value_name = "T")]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
     pub checkpoint_every: Option<f64>,
     /// Write a checkpoint every S seconds of wall-clock time (0: never; the checkpoints at the
     /// start, the end and on SIGINT/SIGTERM are always written).
-    #[arg(long, value_name = "S", default_value_t = DEFAULT_CHECKPOINT_WALL)]
+    #[arg(long, value_name = "S", default_value_t = DEFAULT_CHECKPOINT_WALL, allow_hyphen_values = true)]
     pub checkpoint_wall: f64,
 }
 

@@ -447,3 +447,19 @@ fn a_failed_resume_leaves_the_folder_as_it_was() {
     assert!(contents(&out) == before && !new.exists());
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn a_gas_at_rest_between_still_walls_runs_and_is_plotted() {
+    let text = TINY
+        .replace("temperature = 1.0", "temperature = 0.0")
+        .replace("[box]", "[boundary]\nspeed = 0.0\n[box]");
+    let mut r = scene::from_text("rest.toml", &text, "rest").unwrap();
+    r.length = Length::Steps(200);
+    let out = tmp("rest");
+    execute(&r, &out, false, 1, true).unwrap();
+    // nothing moves: every energy is zero, the plot is drawn on a linear axis
+    let e = read_columns(&out.join("energy.csv"), &["e_total"]).unwrap();
+    assert!(e.get("e_total").iter().all(|&v| v == 0.0));
+    assert!(out.join("energy.svg").exists());
+    std::fs::remove_dir_all(&out).ok();
+}

@@ -144,3 +144,28 @@ fn bad_scenes_name_key_line_and_what_is_valid() {
 fn neighbour_bound() {
     assert_eq!(max_neighbours(1.4, 1.0), 12);
 }
+
+/// The wall-speed limits from the thesis's contact (against a heavy wall disc the reduced mass
+/// is ~m = 1, so t_c = pi / sqrt(k_n - (eta_n / 2)^2) = pi / sqrt(3000 - 2.25) = 0.0574): the bumps
+/// pass a disc in sigma / U, so U = 17.4 is the last speed they resolve; an undamped impact at
+/// U compresses a contact by U t_c / pi, a tenth of a diameter at U = 5.5.
+#[test]
+fn wall_speeds_beyond_the_contact_time_are_refused_and_deep_impacts_warned() {
+    let at = |u: f64| resolve(&format!("[boundary]\nspeed = {u:?}\n")).map(|r| r.wall_speed());
+    let t_c = resolve("").unwrap().wall_contact().unwrap().t_c;
+    assert!((t_c - 0.0574).abs() < 1e-3, "{t_c}");
+    assert_eq!(at(1.0).unwrap(), Ok(None));
+    assert_eq!(at(0.0).unwrap(), Ok(None));
+    let deep = 0.11 * std::f64::consts::PI / t_c;
+    assert!(at(deep)
+        .unwrap()
+        .unwrap()
+        .unwrap()
+        .contains("compress a contact"));
+    assert!(at(0.09 * std::f64::consts::PI / t_c).unwrap() == Ok(None));
+    let e = format!("{:#}", at(1.01 / t_c).unwrap_err());
+    assert!(
+        e.contains("line 2: boundary.speed") && e.contains("less than the contact time"),
+        "{e}"
+    );
+}
