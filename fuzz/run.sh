@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Fuzz the contact law for a bounded time (default 60 s), usable from CI.
+# Fuzz one target for a bounded time (default 60 s), usable from CI.
 #
 #   fuzz/run.sh [SECONDS]            fuzz; new inputs go to a scratch corpus, not the committed one
+#   FUZZ_TARGET=T fuzz/run.sh [SECS] the target T: contact_law (default), scene_reader or
+#                                    checkpoint_resume
 #   FUZZ_MERGE=1 fuzz/run.sh [SECS]  afterwards merge the inputs that add coverage into
 #                                    fuzz/corpus/contact_law/ (to commit them)
 #   FUZZ_SEED=S FUZZ_RUNS=N fuzz/run.sh [SECS]
@@ -23,6 +25,13 @@ case "$seconds" in
 esac
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$here"
+target="${FUZZ_TARGET:-contact_law}"
+case "$target" in
+    contact_law) max_len=256 ;;
+    scene_reader) max_len=4096 ;;
+    checkpoint_resume) max_len=32768 ;;
+    *) echo "fuzz/run.sh: unknown FUZZ_TARGET $target" >&2; exit 2 ;;
+esac
 
 if ! rustup run nightly rustc --version >/dev/null 2>&1; then
     echo "fuzz/run.sh: the nightly toolchain is missing (rustup toolchain install nightly)" >&2
@@ -33,18 +42,18 @@ if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
     cargo +nightly install --locked cargo-fuzz
 fi
 
-scratch="$here/target/scratch-corpus/contact_law"
+scratch="$here/target/scratch-corpus/$target"
 rm -rf "$scratch"
-mkdir -p "$scratch" "$here/artifacts/contact_law"
-log="$here/target/fuzz-contact_law.log"
+mkdir -p "$scratch" "$here/artifacts/$target"
+log="$here/target/fuzz-$target.log"
 
-echo "fuzzing contact_law for ${seconds} s (seed corpus: $(ls corpus/contact_law | wc -l) files)"
+echo "fuzzing $target for ${seconds} s (seed corpus: $(ls "corpus/$target" | wc -l) files)"
 extra=()
 if [ -n "${FUZZ_SEED:-}" ]; then extra+=("-seed=$FUZZ_SEED"); fi
 if [ -n "${FUZZ_RUNS:-}" ]; then extra+=("-runs=$FUZZ_RUNS"); fi
 set +e
-cargo +nightly fuzz run contact_law "$scratch" corpus/contact_law -- \
-    -max_total_time="$seconds" -max_len=256 -print_final_stats=1 "${extra[@]}" >"$log" 2>&1
+cargo +nightly fuzz run "$target" "$scratch" "corpus/$target" -- \
+    -max_total_time="$seconds" -max_len="$max_len" -print_final_stats=1 "${extra[@]}" >"$log" 2>&1
 status=$?
 set -e
 grep -E '^INFO: seed corpus|^#[0-9]+ +(INITED|DONE)|^Done |^stat::|panicked|violated|SUMMARY|Test unit' \
@@ -52,14 +61,14 @@ grep -E '^INFO: seed corpus|^#[0-9]+ +(INITED|DONE)|^Done |^stat::|panicked|viol
 
 runs="$(grep -Eo '^Done [0-9]+ runs' "$log" | grep -Eo '[0-9]+' || true)"
 if [ "$status" -ne 0 ]; then
-    echo "contact_law: FAILED (exit $status), see $log and fuzz/artifacts/contact_law/" >&2
+    echo "$target: FAILED (exit $status), see $log and fuzz/artifacts/$target/" >&2
     exit "$status"
 fi
-echo "contact_law: ok, ${runs:-?} executions in ${seconds} s, $(ls "$scratch" | wc -l) new inputs"
+echo "$target: ok, ${runs:-?} executions in ${seconds} s, $(ls "$scratch" | wc -l) new inputs"
 
 if [ "${FUZZ_MERGE:-0}" = 1 ]; then
-    before="$(ls corpus/contact_law | wc -l)"
-    cargo +nightly fuzz run contact_law corpus/contact_law "$scratch" -- -merge=1 -max_len=256 \
+    before="$(ls "corpus/$target" | wc -l)"
+    cargo +nightly fuzz run "$target" "corpus/$target" "$scratch" -- -merge=1 -max_len="$max_len" \
         >>"$log" 2>&1
-    echo "merged: corpus/contact_law has $(ls corpus/contact_law | wc -l) files (was $before)"
+    echo "merged: corpus/$target has $(ls "corpus/$target" | wc -l) files (was $before)"
 fi

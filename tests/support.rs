@@ -1,12 +1,14 @@
 //! Shared helpers for granshear's integration tests: owned storage for kernel simulations, and
 //! the contact-law invariant checker that the fuzz target and the corpus replay share
-//! ([`contact_invariants`]).
+//! ([`contact_invariants`]), and the invariants of the host's scene reader and checkpoint
+//! decoder that their fuzz targets and corpus replay share ([`host_invariants`]).
 
 use granshear_kernel::dem::observe::ProfileSums;
 use granshear_kernel::dem::stress::StressSums;
 use granshear_kernel::dem::{Capacity, Model, Scene};
 
 pub mod contact_invariants;
+pub mod host_invariants;
 
 /// Owned buffers sized for a capacity and model.
 pub struct Storage {

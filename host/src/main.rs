@@ -12,13 +12,14 @@ mod plot;
 mod plot_stress;
 mod relax;
 mod run;
-mod scene;
 mod stability;
 mod steady;
 mod threads;
 mod walled;
 
 use clap::Parser;
+/// The scene files, from the library (shared with the fuzz targets).
+use granshear_io::scene;
 
 fn main() -> std::process::ExitCode {
     let cli = cli::Cli::parse();

@@ -10,7 +10,7 @@
 //! - [`spacetime`]: space-time maps f(y, t) of binned profiles (thesis figs. 4.5-4.10).
 //! - [`snapshot`]: pictures of the discs of a dump frame (thesis fig. 4.2).
 
-pub mod checkpoint;
+pub use granshear_io::output::checkpoint;
 pub mod dir;
 pub mod dump;
 pub mod heatmap;

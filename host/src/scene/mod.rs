@@ -255,6 +255,17 @@ pub fn from_text(file: &str, text: &str, default_name: &str) -> Result<Resolved>
     parse(file, text)?.resolve(file, text, default_name)
 }
 
+/// [`from_text`] with the state's memory bounded by `max_state_bytes` instead of
+/// [`MAX_STATE_BYTES`].
+pub fn from_text_within(
+    file: &str,
+    text: &str,
+    default_name: &str,
+    max_state_bytes: u64,
+) -> Result<Resolved> {
+    parse(file, text)?.resolve_within(file, text, default_name, max_state_bytes)
+}
+
 /// The largest number of non-overlapping discs of diameter `sigma` whose centres can lie
 /// within `cutoff` of a disc's centre: the discs then fit in a circle of radius
 /// cutoff + sigma/2 at most at the hexagonal packing fraction pi / sqrt(12), minus the disc
@@ -268,6 +279,18 @@ pub fn max_neighbours(cutoff: f64, sigma: f64) -> usize {
 impl SceneFile {
     /// Fills in the defaults, derives eta_n and dt, and checks the scene (see the module docs).
     pub fn resolve(&self, file: &str, text: &str, default_name: &str) -> Result<Resolved> {
+        self.resolve_within(file, text, default_name, MAX_STATE_BYTES)
+    }
+
+    /// [`resolve`](Self::resolve) with another bound on the state's memory than
+    /// [`MAX_STATE_BYTES`] (the fuzz targets use a small one).
+    pub fn resolve_within(
+        &self,
+        file: &str,
+        text: &str,
+        default_name: &str,
+        max_state_bytes: u64,
+    ) -> Result<Resolved> {
         let at = Place { file, text };
         let thesis = Scene::<f64>::thesis();
         let tc = ContactParams::<f64>::thesis();
@@ -590,8 +613,8 @@ impl SceneFile {
         };
         // The memory the state needs, before the kernel's checks allocate it.
         match resolved.model {
-            ModelKind::Frictional => resolved.storage::<Frictional>(),
-            ModelKind::Smooth => resolved.storage::<Smooth>(),
+            ModelKind::Frictional => resolved.storage_within::<Frictional>(max_state_bytes),
+            ModelKind::Smooth => resolved.storage_within::<Smooth>(max_state_bytes),
         }
         .with_context(|| format!("{file}: the scene is too large"))?;
         // The kernel's checks, mapped to keys.
@@ -619,3 +642,4 @@ mod tests;
 pub use diff::differences;
 pub use errors::init_error;
 use errors::kernel_setup_error;
+pub use resolved::MAX_STATE_BYTES;

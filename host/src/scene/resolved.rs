@@ -13,6 +13,11 @@ impl Resolved {
     /// The kernel's buffer sizes for model `M`, checked: no overflow, and at most
     /// [`MAX_STATE_BYTES`] in all (the message names the keys that set the size).
     pub fn storage<M: Model>(&self) -> anyhow::Result<StorageSize> {
+        self.storage_within::<M>(MAX_STATE_BYTES)
+    }
+
+    /// [`storage`](Self::storage) with the bound `max_bytes` instead of [`MAX_STATE_BYTES`].
+    pub fn storage_within<M: Model>(&self, max_bytes: u64) -> anyhow::Result<StorageSize> {
         let c = &self.capacity;
         let keys = format!(
             "particles.count = {} (+ wall discs: {} in all), capacity.neighbours = {}, capacity.cells = {}",
@@ -22,12 +27,12 @@ impl Resolved {
             .try_storage::<M>()
             .map_err(|e| anyhow::anyhow!("{}: {keys}: {e}", self.name))?;
         let bytes = size.reals as u128 * 8 + size.indices as u128 * 4;
-        if bytes > u128::from(MAX_STATE_BYTES) {
+        if bytes > u128::from(max_bytes) {
             anyhow::bail!(
-                "{}: {keys}: the simulation state would take {:.2} GiB, more than the limit of {} GiB",
+                "{}: {keys}: the simulation state would take {:.3} GiB, more than the limit of {} GiB",
                 self.name,
                 bytes as f64 / f64::from(1u32 << 30),
-                MAX_STATE_BYTES >> 30
+                max_bytes as f64 / f64::from(1u32 << 30)
             );
         }
         Ok(size)
