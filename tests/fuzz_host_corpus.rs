@@ -64,19 +64,11 @@ fn checkpoint<M: Model>(text: &str) -> Checkpoint {
         sim.run(20).unwrap();
         *sim.clock()
     };
-    Checkpoint {
-        model: M::NAME.to_owned(),
-        scene_toml: r.to_toml(),
-        scene: r.scene,
-        capacity: r.capacity,
-        clock,
-        reals,
-        indices,
-        run: RunMark {
-            end_step: 40,
-            ..RunMark::default()
-        },
-    }
+    let run = RunMark {
+        end_step: 40,
+        ..RunMark::default()
+    };
+    Checkpoint::of::<M>(&r, clock, reals, indices, run)
 }
 
 /// The checkpoint seeds: mode byte 0 and a payload (the checker adds the header), or mode 1

@@ -30,8 +30,10 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 use granshear_kernel::dem::sim::Clock;
-use granshear_kernel::dem::{Capacity, Scene};
+use granshear_kernel::dem::{Capacity, Model, Scene};
 use serde::{Deserialize, Serialize};
+
+use crate::scene::Resolved;
 
 /// The first bytes of every checkpoint file.
 const MAGIC: [u8; 8] = *b"GRSHCKPT";
@@ -87,6 +89,27 @@ pub struct Sums {
 }
 
 impl Checkpoint {
+    /// The checkpoint of a run of the resolved scene `r` with model `M`: its state (the clock
+    /// and the kernel's buffers, saved between steps) and its mark.
+    pub fn of<M: Model>(
+        r: &Resolved,
+        clock: Clock<f64>,
+        reals: Vec<f64>,
+        indices: Vec<u32>,
+        run: RunMark,
+    ) -> Self {
+        Self {
+            model: M::NAME.to_owned(),
+            scene_toml: r.to_toml(),
+            scene: r.scene,
+            capacity: r.capacity,
+            clock,
+            reals,
+            indices,
+            run,
+        }
+    }
+
     /// The file's bytes: header and payload.
     pub fn encode(&self) -> Result<Vec<u8>> {
         let payload = postcard::to_stdvec(self).context("encoding the checkpoint")?;

@@ -162,15 +162,5 @@ fn save<M: Model>(
     indices: &[u32],
     run: RunMark,
 ) -> Result<()> {
-    Checkpoint {
-        model: M::NAME.to_owned(),
-        scene_toml: r.to_toml(),
-        scene: r.scene,
-        capacity: r.capacity,
-        clock,
-        reals: reals.to_vec(),
-        indices: indices.to_vec(),
-        run,
-    }
-    .save(path)
+    Checkpoint::of::<M>(r, clock, reals.to_vec(), indices.to_vec(), run).save(path)
 }
