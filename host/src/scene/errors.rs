@@ -1,5 +1,5 @@
-//! The kernel's setup and initialisation errors, told in the scene file's terms (which key,
-//! which value, what to change).
+//! Where a key came from ([`Place`]), and the kernel's setup and initialisation errors told in
+//! the scene file's terms (which key, which value, what to change).
 
 use super::*;
 
@@ -73,5 +73,39 @@ pub fn init_error(file: &str, e: InitError) -> anyhow::Error {
         }
         InitError::BadTemperature => anyhow!("{file}: particles.temperature: {e}"),
         _ => anyhow!("{file}: {e}"),
+    }
+}
+
+/// Where a key's value came from, for messages.
+pub(super) struct Place<'a> {
+    pub(super) file: &'a str,
+    pub(super) text: &'a str,
+}
+
+impl Place<'_> {
+    pub(super) fn line(&self, span: Range<usize>) -> usize {
+        1 + self.text[..span.start.min(self.text.len())]
+            .bytes()
+            .filter(|&b| b == b'\n')
+            .count()
+    }
+
+    /// "FILE: line L: KEY = VALUE: MESSAGE" (or "KEY (default VALUE)" if not in the file).
+    pub(super) fn err<T: std::fmt::Display>(
+        &self,
+        key: &str,
+        v: &Option<Spanned<T>>,
+        default: &str,
+        msg: &str,
+    ) -> anyhow::Error {
+        match v {
+            Some(s) => anyhow!(
+                "{}: line {}: {key} = {}: {msg}",
+                self.file,
+                self.line(s.span()),
+                s.get_ref()
+            ),
+            None => anyhow!("{}: {key} (default {default}): {msg}", self.file),
+        }
     }
 }

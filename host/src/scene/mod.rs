@@ -194,40 +194,6 @@ pub struct Resolved {
     pub capacity: Capacity,
 }
 
-/// Where a key's value came from, for messages.
-struct Place<'a> {
-    file: &'a str,
-    text: &'a str,
-}
-
-impl Place<'_> {
-    fn line(&self, span: Range<usize>) -> usize {
-        1 + self.text[..span.start.min(self.text.len())]
-            .bytes()
-            .filter(|&b| b == b'\n')
-            .count()
-    }
-
-    /// "FILE: line L: KEY = VALUE: MESSAGE" (or "KEY (default VALUE)" if not in the file).
-    fn err<T: std::fmt::Display>(
-        &self,
-        key: &str,
-        v: &Option<Spanned<T>>,
-        default: &str,
-        msg: &str,
-    ) -> anyhow::Error {
-        match v {
-            Some(s) => anyhow!(
-                "{}: line {}: {key} = {}: {msg}",
-                self.file,
-                self.line(s.span()),
-                s.get_ref()
-            ),
-            None => anyhow!("{}: {key} (default {default}): {msg}", self.file),
-        }
-    }
-}
-
 fn val<T: Clone>(v: &Option<Spanned<T>>) -> Option<T> {
     v.as_ref().map(|s| s.get_ref().clone())
 }
@@ -641,5 +607,5 @@ mod tests;
 
 pub use diff::differences;
 pub use errors::init_error;
-use errors::kernel_setup_error;
+use errors::{kernel_setup_error, Place};
 pub use resolved::MAX_STATE_BYTES;
