@@ -18,28 +18,37 @@ pub struct Cli {
 pub enum Command {
     /// Run a scene file: progress on the terminal, results (scene.toml, energy.csv,
     /// profiles.csv, dump.lammpstrj, plots) in a folder.
+    #[command(allow_negative_numbers = true)]
     Run(crate::run::RunArgs),
     /// Redraw the plots of a run (also while it is still running) from its files.
+    #[command(allow_negative_numbers = true)]
     Plot(crate::plot::PlotArgs),
     /// Measure particle-steps per second on the thesis scene (single thread).
+    #[command(allow_negative_numbers = true)]
     Bench(bench::BenchArgs),
     /// Restitution of the contact law: e, beta_0, Walton's line against two-body DEM collisions
     /// (thesis ch. 3, fig. 3.3). Writes collide.csv (cot_gamma, beta_sim, beta_theory, e_sim,
     /// e_theory, slid = fraction of the contact's steps that slid) and beta.svg.
+    #[command(allow_negative_numbers = true)]
     Collide(crate::collide::CollideArgs),
     /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
+    #[command(allow_negative_numbers = true)]
     Steady(crate::steady::SteadyArgs),
     /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
     /// channel heights.
+    #[command(allow_negative_numbers = true)]
     Stability(crate::stability::StabilityArgs),
     /// The 1D time-dependent hydrodynamics with Johnson-Jackson walls (thesis ch. 8), from a
     /// uniform gas or a DEM run's profiles; with --compare, beside the DEM.
+    #[command(allow_negative_numbers = true)]
     Relax(crate::relax::RelaxArgs),
     /// The steady shear cell predicted by the theory with Johnson-Jackson walls (nothing
     /// fitted), from a DEM run's parameters, against that run's steady state.
+    #[command(allow_negative_numbers = true)]
     Walled(crate::walled::WalledArgs),
     /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and
     /// frictional), the shear cell slab by slab, each against both coefficient sets.
+    #[command(allow_negative_numbers = true)]
     Ladder(crate::ladder::LadderArgs),
 }
 

@@ -145,6 +145,29 @@ const ROWS: &[(&str, &str, &str)] = &[
     ),
     ("relax --cells 1e9 --out {out}", "", "at most 100000"),
     ("ladder --seeds 0 --out {out}", "", "at least 1"),
+    // checks made by the commands themselves, after parsing: still no folder
+    (
+        "collide --cot-min 5 --cot-max 1 --out {out}",
+        "",
+        "need 0 < --cot-min < --cot-max",
+    ),
+    (
+        "stability dispersion --ky-min 2 --ky-max 1 --out {out}",
+        "",
+        "wavenumber range",
+    ),
+    (
+        "stability map --e-min 2 --out {out}",
+        "",
+        "need finite min < max",
+    ),
+    (
+        "steady --nu-bar -1 --out {out}",
+        "",
+        "mean area fraction must lie in (0, 0.9069)",
+    ),
+    ("relax --from {out}-nowhere --out {out}", "", "profiles.csv"),
+    ("walled --run {out}-nowhere --out {out}", "", "scene.toml"),
     ("bench --model foo", "", "invalid value 'foo' for '--model"),
     (
         "bench --integrator rk4",

@@ -39,16 +39,22 @@ pub struct StabilityArgs {
 #[derive(Debug, Subcommand)]
 pub enum StabilityCommand {
     /// Dispersion relation of the four modes against k_y (figs. 7.1-7.2).
+    #[command(allow_negative_numbers = true)]
     Dispersion(DispersionArgs),
     /// Largest growth rate over (e, k_y) at fixed nu0, and the unstable band (fig. 7.3).
+    #[command(allow_negative_numbers = true)]
     BandE(BandEArgs),
     /// Largest growth rate over (nu0, k_y) at fixed e, and the unstable band (fig. 7.4).
+    #[command(allow_negative_numbers = true)]
     BandNu(BandNuArgs),
     /// Largest growth rate over the (e, nu0) plane at fixed k_y (fig. 7.5).
+    #[command(allow_negative_numbers = true)]
     Map(MapArgs),
     /// Shearing (Kelvin) modes: amplification over the (k_x0, k_y0) plane at several strains (fig. 7.6).
+    #[command(allow_negative_numbers = true)]
     Kelvin(KelvinArgs),
     /// Critical channel height against e (sec. 7.4), compared with the DEM's Delta.
+    #[command(allow_negative_numbers = true)]
     Channel(ChannelArgs),
 }
 
