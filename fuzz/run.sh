@@ -2,8 +2,8 @@
 # Fuzz one target for a bounded time (default 60 s), usable from CI.
 #
 #   fuzz/run.sh [SECONDS]            fuzz; new inputs go to a scratch corpus, not the committed one
-#   FUZZ_TARGET=T fuzz/run.sh [SECS] the target T: contact_law (default), scene_reader or
-#                                    checkpoint_resume
+#   FUZZ_TARGET=T fuzz/run.sh [SECS] the target T: contact_law (default), scene_reader,
+#                                    checkpoint_resume or capi_calls
 #   FUZZ_MERGE=1 fuzz/run.sh [SECS]  afterwards merge the inputs that add coverage into
 #                                    fuzz/corpus/contact_law/ (to commit them)
 #   FUZZ_SEED=S FUZZ_RUNS=N fuzz/run.sh [SECS]
@@ -30,6 +30,7 @@ case "$target" in
     contact_law) max_len=256 ;;
     scene_reader) max_len=4096 ;;
     checkpoint_resume) max_len=32768 ;;
+    capi_calls) max_len=128 ;;
     *) echo "fuzz/run.sh: unknown FUZZ_TARGET $target" >&2; exit 2 ;;
 esac
 

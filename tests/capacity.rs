@@ -85,3 +85,43 @@ fn short_storage_is_refused() {
         }))
     );
 }
+
+/// Buffer sizes beyond `usize` are a `CapacityError::Overflow` from `Capacity::try_storage`
+/// (every product and sum checked), and `Capacity::storage` then asks for `usize::MAX`, which no
+/// buffer holds, so `Sim::new` refuses it instead of carving a wrapped-around size.
+#[test]
+fn capacities_whose_sizes_overflow_are_refused() {
+    let big = usize::MAX / 4;
+    for cap in [
+        Capacity::new(big, 16, 100),
+        Capacity::new(1000, big, 100),
+        Capacity::new(1000, 16, usize::MAX),
+    ] {
+        assert!(
+            matches!(
+                cap.try_storage::<Frictional>(),
+                Err(CapacityError::Overflow { .. })
+            ),
+            "{cap:?}"
+        );
+        assert_eq!(
+            cap.storage::<Frictional>()
+                .reals
+                .max(cap.storage::<Frictional>().indices),
+            usize::MAX
+        );
+        let scene = periodic_box(20.0, 10);
+        let mut st = storage_for::<Frictional>(&scene, 8);
+        let err = Sim::<f64, Frictional>::new(&scene, &cap, &mut st.reals, &mut st.indices).err();
+        assert!(
+            matches!(err, Some(SetupError::Capacity(_))),
+            "{cap:?}: {err:?}"
+        );
+    }
+    // just below the overflow the sizes are exact: n (8 + 3) + 2 P reals for n = 1000, K = 16
+    let ok = Capacity::new(1000, 16, 100)
+        .try_storage::<Frictional>()
+        .unwrap();
+    assert_eq!(ok.reals, 1000 * 11 + 2 * 16_000);
+    assert_eq!(ok.indices, 5 * 1000 + 2 + 2 * 101 + 3 * 16_000);
+}

@@ -1,4 +1,5 @@
-//! Replays the corpora of the host's fuzz targets (`fuzz/corpus/scene_reader/`,
+//! Replays the corpora of the host's fuzz targets and the C API's (`fuzz/corpus/scene_reader/`,
+//! `fuzz/corpus/capi_calls/`,
 //! `fuzz/corpus/checkpoint_resume/`) through the checkers the targets use
 //! (`granshear_tests::host_invariants`), so `cargo test` on stable holds every case the fuzzer
 //! kept. The seeds (`seed-<name>`) are generated here: the shipped scenes and a few bad ones,
@@ -14,6 +15,7 @@ use granshear_io::output::checkpoint::{Checkpoint, RunMark};
 use granshear_io::scene;
 use granshear_kernel::dem::{Frictional, Model, Sim, Smooth};
 use granshear_kernel::rng::Rng;
+use granshear_tests::capi_invariants::{check_capi_calls, check_capi_sequence};
 use granshear_tests::host_invariants::{check_checkpoint_bytes, check_scene_text};
 
 fn dir(target: &str) -> PathBuf {
@@ -170,5 +172,58 @@ fn the_checkpoint_seeds_reach_the_resume() {
         let mut bad = file.clone();
         bad[k] ^= 0x40;
         assert!(Checkpoint::decode(&bad, "x").is_err(), "byte {k}");
+    }
+}
+
+/// The C API call-sequence seeds: the thesis scene shrunk, each boundary, model and
+/// integrator, bad fields, and call sequences of each kind.
+fn capi_seeds() -> Vec<(String, Vec<u8>)> {
+    let calls: Vec<u8> = (0..16).flat_map(|k| [k as u8, 20, 0, 1]).collect();
+    let small = |fields: [u8; 13]| [&fields[..], &calls[..]].concat();
+    vec![
+        (
+            "walls".into(),
+            small([12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1]),
+        ),
+        (
+            "lees-edwards-smooth-vv".into(),
+            small([12, 0, 0, 2, 0, 2, 2, 0, 0, 0, 0, 0, 2]),
+        ),
+        (
+            "nan-width".into(),
+            small([12, 5, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3]),
+        ),
+        (
+            "no-discs".into(),
+            small([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4]),
+        ),
+        (
+            "too-crowded".into(),
+            small([64, 3, 0, 3, 0, 0, 0, 0, 0, 0, 0, 0, 5]),
+        ),
+        (
+            "zero-neighbours".into(),
+            small([30, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 6]),
+        ),
+        (
+            "unknown-codes".into(),
+            small([12, 0, 0, 3, 200, 0, 3, 77, 0, 0, 0, 0, 7]),
+        ),
+        (
+            "coarse-step".into(),
+            small([12, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 0, 8]),
+        ),
+        ("empty".into(), Vec::new()),
+    ]
+}
+
+#[test]
+fn capi_seeds_are_present_and_the_corpus_keeps_the_invariants() {
+    seeds_are_present("capi_calls", &capi_seeds());
+    replay("capi_calls", check_capi_calls, 9);
+    // the valid scenes reach the call sequence on a live handle
+    for (name, bytes) in &capi_seeds()[..2] {
+        let live = check_capi_sequence(bytes).unwrap();
+        assert!(live, "{name} does not get a simulation");
     }
 }

@@ -1,12 +1,14 @@
 //! Shared helpers for granshear's integration tests: owned storage for kernel simulations, and
 //! the contact-law invariant checker that the fuzz target and the corpus replay share
 //! ([`contact_invariants`]), and the invariants of the host's scene reader and checkpoint
-//! decoder that their fuzz targets and corpus replay share ([`host_invariants`]).
+//! decoder that their fuzz targets and corpus replay share ([`host_invariants`]), and those of
+//! C API call sequences ([`capi_invariants`]).
 
 use granshear_kernel::dem::observe::ProfileSums;
 use granshear_kernel::dem::stress::StressSums;
 use granshear_kernel::dem::{Capacity, Model, Scene};
 
+pub mod capi_invariants;
 pub mod contact_invariants;
 pub mod host_invariants;
 

@@ -230,6 +230,7 @@ impl Failure {
             SetupError::Capacity(_) => GsStatus::GsErrCapacity,
             SetupError::BoxTooSmall => GsStatus::GsErrBoxTooSmall,
             SetupError::StepTooLarge => GsStatus::GsErrStepTooLarge,
+            SetupError::WallTooFast => GsStatus::GsErrParam,
             _ => GsStatus::GsErrInternal,
         };
         Self::new(code, e)
@@ -238,7 +239,7 @@ impl Failure {
     fn init(e: InitError) -> Self {
         let code = match e {
             InitError::CannotPlace { .. } => GsStatus::GsErrPlacement,
-            InitError::BadTemperature => GsStatus::GsErrParam,
+            InitError::BadTemperature | InitError::TooHot => GsStatus::GsErrParam,
             _ => GsStatus::GsErrInternal,
         };
         Self::new(code, e)

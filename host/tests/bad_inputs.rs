@@ -72,6 +72,11 @@ const ROWS: &[(&str, &str, &str)] = &[
         "[contact]\nk_nn = 1.0\n",
         "unknown field `k_nn`",
     ),
+    (
+        "run {scene} --out {out}",
+        "[particles]\ntemperature = 1e12\n",
+        "particles.temperature = 1000000000000: the thermal speeds",
+    ),
     // run's flags
     (
         "run {scene} --out {out} --steps -5",

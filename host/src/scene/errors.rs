@@ -43,6 +43,11 @@ pub(super) fn kernel_setup_error(
             let (key, span) = key_of(name);
             located(key, span, p.to_string())
         }
+        SetupError::WallTooFast => located(
+            "boundary.speed",
+            f.boundary.speed.as_ref().map(|s| s.span()),
+            e.to_string(),
+        ),
         SetupError::BoxTooSmall => {
             let (key, span) = key_of("width");
             located(
@@ -71,7 +76,9 @@ pub fn init_error(file: &str, e: InitError) -> anyhow::Error {
         InitError::CannotPlace { .. } => {
             anyhow!("{file}: particles.count: {e}; lower particles.count or enlarge the box")
         }
-        InitError::BadTemperature => anyhow!("{file}: particles.temperature: {e}"),
+        InitError::BadTemperature | InitError::TooHot => {
+            anyhow!("{file}: particles.temperature: {e}")
+        }
         _ => anyhow!("{file}: {e}"),
     }
 }

@@ -583,10 +583,6 @@ impl SceneFile {
             ModelKind::Smooth => resolved.storage_within::<Smooth>(max_state_bytes),
         }
         .with_context(|| format!("{file}: the scene is too large"))?;
-        // The kernel's checks, mapped to keys.
-        resolved
-            .check_with_kernel()
-            .map_err(|e| kernel_setup_error(&at, self, e, &resolved))?;
         match resolved.wall_speed() {
             Err(why) => bail!(at.err("boundary.speed", &b.speed, "1", &why)),
             Ok(Some(warning)) => eprintln!(
@@ -595,6 +591,13 @@ impl SceneFile {
             ),
             Ok(None) => {}
         }
+        if let Err(why) = resolved.hot_start() {
+            bail!(at.err("particles.temperature", &p.temperature, "1", &why));
+        }
+        // The kernel's checks, mapped to keys.
+        resolved
+            .check_with_kernel()
+            .map_err(|e| kernel_setup_error(&at, self, e, &resolved))?;
         Ok(resolved)
     }
 }

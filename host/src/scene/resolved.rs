@@ -93,6 +93,25 @@ impl Resolved {
         }))
     }
 
+    /// Whether the initial temperature can be resolved: the kernel refuses a start in which a
+    /// disc moves more than half a diameter per step (`InitError::TooHot`), and this refuses
+    /// the temperatures that make it possible at all: each velocity component is Gaussian with
+    /// standard deviation s = sqrt(theta / 2m), and 8 s beyond the bound sigma / (2 dt) leaves
+    /// a chance below 1e-7 (P(|z| > 8) = 1.2e-15 per component, 2 10^7 components at most) that
+    /// an accepted scene fails at its start.
+    pub fn hot_start(&self) -> Result<(), String> {
+        let s = &self.scene;
+        let sd = (self.temperature / (2.0 * s.mass)).sqrt();
+        let v_max = 0.5 * s.contact.diameter / s.dt;
+        if 8.0 * sd > v_max {
+            return Err(format!(
+                "the thermal speeds (standard deviation {sd:.3e} per component) reach half a diameter per step (sigma / (2 dt) = {v_max:.3e}) within 8 standard deviations: lower the temperature below {:.3e} or time.dt",
+                2.0 * s.mass * (v_max / 8.0).powi(2)
+            ));
+        }
+        Ok(())
+    }
+
     /// Restitution and contact time of a particle pair (reduced mass m/2).
     pub fn pair_contact(&self) -> Option<NormalContact<f64>> {
         let c = &self.scene.contact;

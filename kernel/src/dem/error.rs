@@ -15,6 +15,9 @@ pub enum SetupError {
     BoxTooSmall,
     /// dt does not resolve the contact: it must be below t_c / 10 (t_c = pi / b, (3.25)).
     StepTooLarge,
+    /// The walls (or the Lees-Edwards images) move more than half a diameter per step
+    /// (|U| dt > sigma / 2): no contact with them can be resolved.
+    WallTooFast,
     /// A checkpoint's clock and buffers do not describe a state of this scene; `what` says
     /// which part is inconsistent.
     BadCheckpoint {
@@ -47,6 +50,10 @@ impl core::fmt::Display for SetupError {
             Self::StepTooLarge => write!(
                 f,
                 "dt does not resolve the contact: it must be below a tenth of the contact time"
+            ),
+            Self::WallTooFast => write!(
+                f,
+                "the wall speed moves a wall more than half a diameter per step (|U| dt > sigma / 2)"
             ),
             Self::BadCheckpoint { what } => write!(f, "inconsistent checkpoint: {what}"),
         }
@@ -107,6 +114,10 @@ pub enum InitError {
     },
     /// The temperature is negative or not finite.
     BadTemperature,
+    /// The temperature is so high that a disc drawn from it moves more than half a diameter
+    /// per step (|v| dt > sigma / 2), beyond what the step resolves (and what
+    /// [`Sim::resume`](super::Sim::resume) accepts).
+    TooHot,
 }
 
 impl core::fmt::Display for InitError {
@@ -117,6 +128,10 @@ impl core::fmt::Display for InitError {
                 "could only place {placed} of {requested} discs without overlap: the area fraction is too high for random placement"
             ),
             Self::BadTemperature => write!(f, "the initial temperature must be finite and >= 0"),
+            Self::TooHot => write!(
+                f,
+                "the initial temperature gives discs that move more than half a diameter per step (|v| dt > sigma / 2): lower it or the time step"
+            ),
         }
     }
 }

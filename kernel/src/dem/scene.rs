@@ -120,6 +120,13 @@ impl<R: Real> Scene<R> {
         if !(self.dt * R::from_f64(10.0) <= self.contact_time()) {
             return Err(SetupError::StepTooLarge);
         }
+        let speed = match self.boundary {
+            Boundary::Walls(w) => w.speed,
+            Boundary::LeesEdwards { speed } => speed,
+        };
+        if !(speed * self.dt <= self.contact.diameter * R::HALF) {
+            return Err(SetupError::WallTooFast);
+        }
         Ok(law)
     }
 }

@@ -349,7 +349,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     /// Random non-overlapping positions (random sequential addition, up to 10,000 tries per
     /// disc) and Maxwellian velocities of temperature `theta` = <|c|^2> (each component has
     /// variance theta / 2 for m = 1; in general theta / (2m)), with the mean velocity removed;
-    /// spins zero; walls at rest; time zero.
+    /// spins zero; walls at rest; time zero. A temperature that gives a disc faster than half a
+    /// diameter per step is [`InitError::TooHot`].
     pub fn randomize(&mut self, rng: &mut Rng, theta: R) -> Result<(), InitError> {
         if !(theta >= R::ZERO) || !theta.is_finite() {
             return Err(InitError::BadTemperature);
@@ -406,6 +407,13 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             for v in self.b.discs.vel[..f].iter_mut() {
                 *v = [v[0] - mx, v[1] - my];
             }
+        }
+        let v_max = self.scene.contact.diameter * R::HALF / self.scene.dt;
+        if !self.b.discs.vel[..f]
+            .iter()
+            .all(|&[vx, vy]| vx * vx + vy * vy <= v_max * v_max)
+        {
+            return Err(InitError::TooHot);
         }
         Ok(())
     }
