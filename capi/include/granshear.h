@@ -40,7 +40,8 @@ typedef enum GsStatus {
   // An output buffer is shorter than the call needs.
   GS_ERR_BUFFER = -2,
   // A scene parameter is out of range (including an unknown boundary, model or integrator code,
-  // or a negative or non-finite temperature).
+  // a negative or non-finite temperature, or a wall speed or temperature that moves a wall or
+  // a disc more than half a diameter per step).
   GS_ERR_PARAM = -3,
   // A capacity is too small: a disc has more neighbours within the cutoff than the scene's
   // `neighbours` allows, or the scene is too large to size.

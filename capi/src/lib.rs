@@ -41,7 +41,8 @@ pub enum GsStatus {
     /// An output buffer is shorter than the call needs.
     GsErrBuffer = -2,
     /// A scene parameter is out of range (including an unknown boundary, model or integrator code,
-    /// or a negative or non-finite temperature).
+    /// a negative or non-finite temperature, or a wall speed or temperature that moves a wall or
+    /// a disc more than half a diameter per step).
     GsErrParam = -3,
     /// A capacity is too small: a disc has more neighbours within the cutoff than the scene's
     /// `neighbours` allows, or the scene is too large to size.
