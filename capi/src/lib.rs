@@ -41,7 +41,8 @@ pub enum GsStatus {
     /// An output buffer is shorter than the call needs.
     GsErrBuffer = -2,
     /// A scene parameter is out of range (including an unknown boundary, model or integrator code,
-    /// or a negative or non-finite temperature).
+    /// a negative or non-finite temperature, or a wall speed or temperature that moves a wall or
+    /// a disc more than half a diameter per step).
     GsErrParam = -3,
     /// A capacity is too small: a disc has more neighbours within the cutoff than the scene's
     /// `neighbours` allows, or the scene is too large to size.
@@ -230,6 +231,7 @@ impl Failure {
             SetupError::Capacity(_) => GsStatus::GsErrCapacity,
             SetupError::BoxTooSmall => GsStatus::GsErrBoxTooSmall,
             SetupError::StepTooLarge => GsStatus::GsErrStepTooLarge,
+            SetupError::WallTooFast => GsStatus::GsErrParam,
             _ => GsStatus::GsErrInternal,
         };
         Self::new(code, e)
@@ -238,7 +240,7 @@ impl Failure {
     fn init(e: InitError) -> Self {
         let code = match e {
             InitError::CannotPlace { .. } => GsStatus::GsErrPlacement,
-            InitError::BadTemperature => GsStatus::GsErrParam,
+            InitError::BadTemperature | InitError::TooHot => GsStatus::GsErrParam,
             _ => GsStatus::GsErrInternal,
         };
         Self::new(code, e)

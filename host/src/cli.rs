@@ -18,40 +18,71 @@ pub struct Cli {
 pub enum Command {
     /// Run a scene file: progress on the terminal, results (scene.toml, energy.csv,
     /// profiles.csv, dump.lammpstrj, plots) in a folder.
+    #[command(allow_negative_numbers = true)]
     Run(crate::run::RunArgs),
     /// Redraw the plots of a run (also while it is still running) from its files.
+    #[command(allow_negative_numbers = true)]
     Plot(crate::plot::PlotArgs),
     /// Measure particle-steps per second on the thesis scene (single thread).
+    #[command(allow_negative_numbers = true)]
     Bench(bench::BenchArgs),
     /// Restitution of the contact law: e, beta_0, Walton's line against two-body DEM collisions
     /// (thesis ch. 3, fig. 3.3). Writes collide.csv (cot_gamma, beta_sim, beta_theory, beta_walton, e_sim,
     /// e_theory, slid = fraction of the contact's steps that slid) and beta.svg.
+    #[command(allow_negative_numbers = true)]
     Collide(crate::collide::CollideArgs),
     /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
+    #[command(allow_negative_numbers = true)]
     Steady(crate::steady::SteadyArgs),
     /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
     /// channel heights.
+    #[command(allow_negative_numbers = true)]
     Stability(crate::stability::StabilityArgs),
     /// The 1D time-dependent hydrodynamics with Johnson-Jackson walls (thesis ch. 8), from a
     /// uniform gas or a DEM run's profiles; with --compare, beside the DEM.
+    #[command(allow_negative_numbers = true)]
     Relax(crate::relax::RelaxArgs),
     /// The steady shear cell predicted by the theory with Johnson-Jackson walls (nothing
     /// fitted), from a DEM run's parameters, against that run's steady state.
+    #[command(allow_negative_numbers = true)]
     Walled(crate::walled::WalledArgs),
     /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and
     /// frictional), the shear cell slab by slab, each against both coefficient sets.
+    #[command(allow_negative_numbers = true)]
     Ladder(crate::ladder::LadderArgs),
 }
 
+/// A failed command: the message and the exit status.
+#[derive(Debug)]
+pub struct Failure {
+    /// What went wrong.
+    pub message: String,
+    /// The process's exit status (1, or 128 + signal for a run stopped by a signal).
+    pub code: u8,
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Self {
+        Self { message, code: 1 }
+    }
+}
+
+/// A run's error as a failure: an interrupted run exits with 128 + the signal's number.
+fn run_failure(e: anyhow::Error) -> Failure {
+    let code = e
+        .downcast_ref::<crate::run::Interrupted>()
+        .map_or(1, |i| i.exit_code());
+    Failure {
+        message: format!("{e:#}"),
+        code,
+    }
+}
+
 /// Runs the chosen subcommand.
-pub fn dispatch(cli: Cli) -> Result<(), String> {
-    match cli.command {
-        None => crate::run::run_default()
-            .map(|_| ())
-            .map_err(|e| format!("{e:#}")),
-        Some(Command::Run(args)) => crate::run::run(&args)
-            .map(|_| ())
-            .map_err(|e| format!("{e:#}")),
+pub fn dispatch(cli: Cli) -> Result<(), Failure> {
+    let done = match cli.command {
+        None => return crate::run::run_default().map(|_| ()).map_err(run_failure),
+        Some(Command::Run(args)) => return crate::run::run(&args).map(|_| ()).map_err(run_failure),
         Some(Command::Plot(args)) => crate::plot::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Collide(args)) => crate::collide::run(&args).map_err(|e| format!("{e:#}")),
@@ -60,7 +91,8 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Walled(args)) => crate::walled::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Ladder(args)) => crate::ladder::run(&args).map_err(|e| format!("{e:#}")),
-    }
+    };
+    done.map_err(Failure::from)
 }
 
 #[cfg(test)]

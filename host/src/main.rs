@@ -7,26 +7,28 @@ mod coefficients;
 mod collide;
 mod collide_convergence;
 mod ladder;
+mod limits;
 mod output;
 mod plot;
 mod plot_stress;
 mod relax;
 mod run;
-mod scene;
 mod stability;
 mod steady;
 mod threads;
 mod walled;
 
 use clap::Parser;
+/// The scene files, from the library (shared with the fuzz targets).
+use granshear_io::scene;
 
 fn main() -> std::process::ExitCode {
     let cli = cli::Cli::parse();
     match cli::dispatch(cli) {
         Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(err) => {
-            eprintln!("error: {err}");
-            std::process::ExitCode::FAILURE
+        Err(failure) => {
+            eprintln!("error: {}", failure.message);
+            std::process::ExitCode::from(failure.code)
         }
     }
 }

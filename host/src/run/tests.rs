@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::output::table::read_columns;
+use clap::Parser;
 
 const TINY: &str = r#"
 name = "tiny"
@@ -29,50 +30,99 @@ fn tmp(name: &str) -> PathBuf {
     p
 }
 
+/// `granshear run ARGS...` as the command line parses it.
+fn parse(args: &[&str]) -> RunArgs {
+    let argv = ["granshear", "run"].iter().chain(args).copied();
+    match crate::cli::Cli::try_parse_from(argv).unwrap().command {
+        Some(crate::cli::Command::Run(a)) => a,
+        other => panic!("{other:?}"),
+    }
+}
+
+fn lcm(a: u64, b: u64) -> u64 {
+    let gcd = |mut a: u64, mut b: u64| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    a / gcd(a, b) * b
+}
+
+/// The run's data files, read.
+fn data(out: &Path) -> Vec<Vec<u8>> {
+    record::DATA
+        .iter()
+        .map(|f| std::fs::read(out.join(f)).unwrap())
+        .collect()
+}
+
 #[test]
 fn a_run_resumed_from_its_checkpoint_ends_where_a_straight_run_ends() {
-    let last_energy = |out: &Path| {
-        let text = std::fs::read_to_string(out.join("energy.csv")).unwrap();
-        text.lines().last().unwrap().to_string()
-    };
-    let r3 = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
-    let n = r3.length.steps(r3.scene.dt);
-    let twice = TINY.replace("duration = 3.0", &format!("steps = {}", 2 * n));
-    let r6 = scene::from_text("tiny.toml", &twice, "tiny").unwrap();
+    // The first run ends on a step where every output is due, so that its closing rows (the
+    // energy row and dump frame written at a run's last step) are rows of the straight run too.
+    let text = TINY.replace("dt_over_tc = 0.02", "dt = 0.001");
+    let mut r3 = scene::from_text("tiny.toml", &text, "tiny").unwrap();
+    let (dt, o) = (r3.scene.dt, r3.outputs);
+    let n = [
+        o.energy_interval,
+        o.profile_interval,
+        o.profile_sample_interval,
+        o.dump_interval,
+    ]
+    .map(|t| every(t, dt))
+    .into_iter()
+    .fold(1, lcm);
+    assert!(n < 20_000, "{n}");
+    r3.length = Length::Steps(n);
+    let mut r6 = r3.clone();
+    r6.length = Length::Steps(2 * n);
     let (straight, first, second) = (tmp("straight"), tmp("first"), tmp("second"));
     execute(&r6, &straight, false, 1, false).unwrap();
     execute(&r3, &first, false, 1, false).unwrap();
-    // The same scene (dt, box, ...), n more steps from the checkpoint after n steps.
-    let summary = execute_from(
-        &r3,
-        &second,
-        false,
-        1,
-        false,
-        Some(&first.join("checkpoint.postcard")),
-    )
+    // n more steps from the checkpoint after n steps, into a new folder: the whole run there,
+    // byte for byte (the files of the first n steps copied, the rest appended).
+    let steps = n.to_string();
+    let (f, s) = (first.display().to_string(), second.display().to_string());
+    let summary = run(&parse(&[
+        "--resume",
+        &f,
+        "--steps",
+        &steps,
+        "--out",
+        &s,
+        "--no-plots",
+    ]))
     .unwrap();
     assert_eq!(summary.steps, n);
-    assert_eq!(last_energy(&second), last_energy(&straight));
-    // A checkpoint of another scene is refused with a message.
-    let other = scene::from_text(
-        "tiny.toml",
-        &TINY.replace("width = 30.0", "width = 31.0"),
-        "tiny",
-    )
-    .unwrap();
-    let err = execute_from(
-        &other,
-        &tmp("other"),
-        false,
-        1,
-        false,
-        Some(&first.join("checkpoint.postcard")),
-    )
-    .unwrap_err()
-    .to_string();
-    assert!(err.contains("differs from scene"), "{err}");
-    for d in [straight, first, second] {
+    for (k, (a, b)) in data(&second).iter().zip(data(&straight)).enumerate() {
+        assert!(*a == b, "the resumed {} differs", record::DATA[k]);
+    }
+    // the first run is complete: a resume without a new length is refused
+    let err = format!("{:#}", run(&parse(&["--resume", &f])).unwrap_err());
+    assert!(
+        err.contains("is complete") && err.contains("--time"),
+        "{err}"
+    );
+    // A scene file beside the checkpoint must be its scene; each differing field is named.
+    let dir = tmp("other");
+    std::fs::create_dir_all(&dir).unwrap();
+    let other = dir.join("other.toml");
+    let text = TINY
+        .replace("width = 30.0", "width = 31.0")
+        .replace("seed = 3", "seed = 4");
+    std::fs::write(&other, text).unwrap();
+    let o = other.display().to_string();
+    let err = format!(
+        "{:#}",
+        run(&parse(&[&o, "--resume", &f, "--steps", "9"])).unwrap_err()
+    );
+    assert!(
+        err.contains("box.width: 30.0 in the checkpoint, 31.0 in the file")
+            && err.contains("seed: 3 in the checkpoint, 4 in the file"),
+        "{err}"
+    );
+    for d in [straight, first, second, dir] {
         std::fs::remove_dir_all(d).ok();
     }
 }
@@ -242,17 +292,12 @@ fn a_bad_scene_fails_before_anything_is_written() {
     let scene = dir.join("bad.toml");
     std::fs::write(&scene, "[contact]\nk_n = -1.0\n").unwrap();
     let out = dir.join("out");
-    let args = RunArgs {
-        scene: scene.clone(),
-        out: Some(out.clone()),
-        time: None,
-        steps: None,
-        seed: None,
-        force: false,
-        threads: 1,
-        no_plots: true,
-        resume: None,
-    };
+    let args = parse(&[
+        &scene.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+        "--no-plots",
+    ]);
     let e = format!("{:#}", run(&args).unwrap_err());
     assert!(
         e.contains("bad.toml") && e.contains("line 2") && e.contains("contact.k_n"),
@@ -274,4 +319,147 @@ fn the_run_is_reproducible_from_its_seed() {
     assert_eq!(read(&a), read(&b));
     std::fs::remove_dir_all(&a).unwrap();
     std::fs::remove_dir_all(&b).unwrap();
+}
+
+#[test]
+fn checkpoints_do_not_change_the_results() {
+    let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    let files = |every_time: Option<f64>| {
+        let out = tmp(&format!("schedule{}", every_time.is_some()));
+        let opts = Options {
+            force: false,
+            threads: 1,
+            plots: false,
+            checkpoints: Schedule {
+                every_time,
+                every_wall: None,
+            },
+        };
+        execute_with(&r, &out, &opts).unwrap();
+        let all = (
+            data(&out),
+            std::fs::read(out.join("checkpoint.postcard")).unwrap(),
+        );
+        std::fs::remove_dir_all(&out).ok();
+        all
+    };
+    // a checkpoint every 7 steps (dt = 0.02 t_c) against only the first and the last
+    let (a, b) = (files(Some(7.0 * r.scene.dt)), files(None));
+    for (k, (x, y)) in a.0.iter().zip(&b.0).enumerate() {
+        assert!(x == y, "{} differs", record::DATA[k]);
+    }
+    assert!(a.1 == b.1, "the final checkpoints differ");
+}
+
+/// Every file under `dir` with its contents.
+fn contents(dir: &Path) -> std::collections::BTreeMap<PathBuf, Vec<u8>> {
+    let mut all = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                all.insert(p.clone(), std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    all
+}
+
+#[test]
+fn a_folder_with_earlier_outputs_is_refused_and_force_leaves_none_of_them() {
+    let mut r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    r.length = Length::Steps(300);
+    let out = tmp("users");
+    std::fs::create_dir_all(out.join("snapshots")).unwrap();
+    std::fs::write(out.join("summary.txt"), "my notes").unwrap();
+    std::fs::write(out.join("energy.svg"), "<svg/>").unwrap();
+    let stale = out.join("snapshots/t0000099.00.svg");
+    std::fs::write(&stale, "<svg/>").unwrap();
+    let before = contents(&out);
+    let err = format!("{:#}", execute(&r, &out, false, 1, true).unwrap_err());
+    assert!(
+        err.contains("energy.svg, snapshots, summary.txt") && err.contains("--force"),
+        "{err}"
+    );
+    assert!(contents(&out) == before, "a refused run changed the folder");
+    execute(&r, &out, true, 1, true).unwrap();
+    assert!(!stale.exists(), "--force left the earlier run's snapshot");
+    assert_ne!(std::fs::read(out.join("summary.txt")).unwrap(), b"my notes");
+    // a folder holding a run names the resume command
+    let err = format!("{:#}", execute(&r, &out, false, 1, false).unwrap_err());
+    assert!(
+        err.contains(&format!("granshear run --resume {}", out.display())),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn a_failed_resume_leaves_the_folder_as_it_was() {
+    let mut r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
+    r.length = Length::Steps(300);
+    let out = tmp("failed-resume");
+    execute(&r, &out, false, 1, false).unwrap();
+    let o = out.display().to_string();
+    let scene_file = out.join("other.toml");
+    std::fs::write(&scene_file, TINY.replace("count = 200", "count = 201")).unwrap();
+    let before = contents(&out);
+    let new = tmp("failed-resume-new");
+    let n = new.display().to_string();
+    let s = scene_file.display().to_string();
+    for (args, expected) in [
+        (vec!["--resume", &o], "is complete"),
+        (
+            vec![&s, "--resume", &o, "--steps", "5"],
+            "particles.count: 200 in the checkpoint, 201 in the file",
+        ),
+        (
+            vec!["--resume", &o, "--steps", "5", "--out", &o, "--time", "1"],
+            "cannot be used with",
+        ),
+        (vec!["--resume", &n], "no checkpoint"),
+    ] {
+        let err = match crate::cli::Cli::try_parse_from(
+            ["granshear", "run"].iter().chain(&args).copied(),
+        ) {
+            Err(e) => e.to_string(),
+            Ok(_) => format!("{:#}", run(&parse(&args)).unwrap_err()),
+        };
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(contents(&out) == before, "{args:?} changed the folder");
+        assert!(!new.exists(), "{args:?} created {n}");
+    }
+    // a damaged checkpoint: refused, and nothing else changes
+    let ck = out.join("checkpoint.postcard");
+    let mut bytes = std::fs::read(&ck).unwrap();
+    let k = bytes.len() / 2;
+    bytes[k] ^= 0x10;
+    std::fs::write(&ck, &bytes).unwrap();
+    let before = contents(&out);
+    let err = format!(
+        "{:#}",
+        run(&parse(&["--resume", &o, "--steps", "5", "--out", &n])).unwrap_err()
+    );
+    assert!(err.contains("checksum mismatch"), "{err}");
+    assert!(contents(&out) == before && !new.exists());
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn a_gas_at_rest_between_still_walls_runs_and_is_plotted() {
+    let text = TINY
+        .replace("temperature = 1.0", "temperature = 0.0")
+        .replace("[box]", "[boundary]\nspeed = 0.0\n[box]");
+    let mut r = scene::from_text("rest.toml", &text, "rest").unwrap();
+    r.length = Length::Steps(200);
+    let out = tmp("rest");
+    execute(&r, &out, false, 1, true).unwrap();
+    // nothing moves: every energy is zero, the plot is drawn on a linear axis
+    let e = read_columns(&out.join("energy.csv"), &["e_total"]).unwrap();
+    assert!(e.get("e_total").iter().all(|&v| v == 0.0));
+    assert!(out.join("energy.svg").exists());
+    std::fs::remove_dir_all(&out).ok();
 }

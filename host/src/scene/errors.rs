@@ -1,5 +1,5 @@
-//! The kernel's setup and initialisation errors, told in the scene file's terms (which key,
-//! which value, what to change).
+//! Where a key came from ([`Place`]), and the kernel's setup and initialisation errors told in
+//! the scene file's terms (which key, which value, what to change).
 
 use super::*;
 
@@ -43,6 +43,11 @@ pub(super) fn kernel_setup_error(
             let (key, span) = key_of(name);
             located(key, span, p.to_string())
         }
+        SetupError::WallTooFast => located(
+            "boundary.speed",
+            f.boundary.speed.as_ref().map(|s| s.span()),
+            e.to_string(),
+        ),
         SetupError::BoxTooSmall => {
             let (key, span) = key_of("width");
             located(
@@ -71,7 +76,43 @@ pub fn init_error(file: &str, e: InitError) -> anyhow::Error {
         InitError::CannotPlace { .. } => {
             anyhow!("{file}: particles.count: {e}; lower particles.count or enlarge the box")
         }
-        InitError::BadTemperature => anyhow!("{file}: particles.temperature: {e}"),
+        InitError::BadTemperature | InitError::TooHot => {
+            anyhow!("{file}: particles.temperature: {e}")
+        }
         _ => anyhow!("{file}: {e}"),
+    }
+}
+
+/// Where a key's value came from, for messages.
+pub(super) struct Place<'a> {
+    pub(super) file: &'a str,
+    pub(super) text: &'a str,
+}
+
+impl Place<'_> {
+    pub(super) fn line(&self, span: Range<usize>) -> usize {
+        1 + self.text[..span.start.min(self.text.len())]
+            .bytes()
+            .filter(|&b| b == b'\n')
+            .count()
+    }
+
+    /// "FILE: line L: KEY = VALUE: MESSAGE" (or "KEY (default VALUE)" if not in the file).
+    pub(super) fn err<T: std::fmt::Display>(
+        &self,
+        key: &str,
+        v: &Option<Spanned<T>>,
+        default: &str,
+        msg: &str,
+    ) -> anyhow::Error {
+        match v {
+            Some(s) => anyhow!(
+                "{}: line {}: {key} = {}: {msg}",
+                self.file,
+                self.line(s.span()),
+                s.get_ref()
+            ),
+            None => anyhow!("{}: {key} (default {default}): {msg}", self.file),
+        }
     }
 }

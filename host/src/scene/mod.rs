@@ -194,40 +194,6 @@ pub struct Resolved {
     pub capacity: Capacity,
 }
 
-/// Where a key's value came from, for messages.
-struct Place<'a> {
-    file: &'a str,
-    text: &'a str,
-}
-
-impl Place<'_> {
-    fn line(&self, span: Range<usize>) -> usize {
-        1 + self.text[..span.start.min(self.text.len())]
-            .bytes()
-            .filter(|&b| b == b'\n')
-            .count()
-    }
-
-    /// "FILE: line L: KEY = VALUE: MESSAGE" (or "KEY (default VALUE)" if not in the file).
-    fn err<T: std::fmt::Display>(
-        &self,
-        key: &str,
-        v: &Option<Spanned<T>>,
-        default: &str,
-        msg: &str,
-    ) -> anyhow::Error {
-        match v {
-            Some(s) => anyhow!(
-                "{}: line {}: {key} = {}: {msg}",
-                self.file,
-                self.line(s.span()),
-                s.get_ref()
-            ),
-            None => anyhow!("{}: {key} (default {default}): {msg}", self.file),
-        }
-    }
-}
-
 fn val<T: Clone>(v: &Option<Spanned<T>>) -> Option<T> {
     v.as_ref().map(|s| s.get_ref().clone())
 }
@@ -255,6 +221,17 @@ pub fn from_text(file: &str, text: &str, default_name: &str) -> Result<Resolved>
     parse(file, text)?.resolve(file, text, default_name)
 }
 
+/// [`from_text`] with the state's memory bounded by `max_state_bytes` instead of
+/// [`MAX_STATE_BYTES`].
+pub fn from_text_within(
+    file: &str,
+    text: &str,
+    default_name: &str,
+    max_state_bytes: u64,
+) -> Result<Resolved> {
+    parse(file, text)?.resolve_within(file, text, default_name, max_state_bytes)
+}
+
 /// The largest number of non-overlapping discs of diameter `sigma` whose centres can lie
 /// within `cutoff` of a disc's centre: the discs then fit in a circle of radius
 /// cutoff + sigma/2 at most at the hexagonal packing fraction pi / sqrt(12), minus the disc
@@ -268,6 +245,18 @@ pub fn max_neighbours(cutoff: f64, sigma: f64) -> usize {
 impl SceneFile {
     /// Fills in the defaults, derives eta_n and dt, and checks the scene (see the module docs).
     pub fn resolve(&self, file: &str, text: &str, default_name: &str) -> Result<Resolved> {
+        self.resolve_within(file, text, default_name, MAX_STATE_BYTES)
+    }
+
+    /// [`resolve`](Self::resolve) with another bound on the state's memory than
+    /// [`MAX_STATE_BYTES`] (the fuzz targets use a small one).
+    pub fn resolve_within(
+        &self,
+        file: &str,
+        text: &str,
+        default_name: &str,
+        max_state_bytes: u64,
+    ) -> Result<Resolved> {
         let at = Place { file, text };
         let thesis = Scene::<f64>::thesis();
         let tc = ContactParams::<f64>::thesis();
@@ -588,6 +577,23 @@ impl SceneFile {
             outputs,
             capacity,
         };
+        // The memory the state needs, before the kernel's checks allocate it.
+        match resolved.model {
+            ModelKind::Frictional => resolved.storage_within::<Frictional>(max_state_bytes),
+            ModelKind::Smooth => resolved.storage_within::<Smooth>(max_state_bytes),
+        }
+        .with_context(|| format!("{file}: the scene is too large"))?;
+        match resolved.wall_speed() {
+            Err(why) => bail!(at.err("boundary.speed", &b.speed, "1", &why)),
+            Ok(Some(warning)) => eprintln!(
+                "warning: {}",
+                at.err("boundary.speed", &b.speed, "1", &warning)
+            ),
+            Ok(None) => {}
+        }
+        if let Err(why) = resolved.hot_start() {
+            bail!(at.err("particles.temperature", &p.temperature, "1", &why));
+        }
         // The kernel's checks, mapped to keys.
         resolved
             .check_with_kernel()
@@ -596,10 +602,13 @@ impl SceneFile {
     }
 }
 
+mod diff;
 mod errors;
 mod resolved;
 #[cfg(test)]
 mod tests;
 
+pub use diff::differences;
 pub use errors::init_error;
-use errors::kernel_setup_error;
+use errors::{kernel_setup_error, Place};
+pub use resolved::MAX_STATE_BYTES;

@@ -2,14 +2,48 @@
 //! contact times), and the scene written back as TOML.
 
 use super::*;
+use granshear_kernel::dem::storage::StorageSize;
+
+/// The most memory the simulation state of one run may take (its two kernel buffers), in
+/// bytes: 4 GiB, more than a million-disc shear cell needs and within the memory of the
+/// machines this is meant for; a scene beyond it is refused before anything is allocated.
+pub const MAX_STATE_BYTES: u64 = 4 << 30;
 
 impl Resolved {
+    /// The kernel's buffer sizes for model `M`, checked: no overflow, and at most
+    /// [`MAX_STATE_BYTES`] in all (the message names the keys that set the size).
+    pub fn storage<M: Model>(&self) -> anyhow::Result<StorageSize> {
+        self.storage_within::<M>(MAX_STATE_BYTES)
+    }
+
+    /// [`storage`](Self::storage) with the bound `max_bytes` instead of [`MAX_STATE_BYTES`].
+    pub fn storage_within<M: Model>(&self, max_bytes: u64) -> anyhow::Result<StorageSize> {
+        let c = &self.capacity;
+        let keys = format!(
+            "particles.count = {} (+ wall discs: {} in all), capacity.neighbours = {}, capacity.cells = {}",
+            self.scene.particles, c.particles, c.neighbours, c.cells
+        );
+        let size = c
+            .try_storage::<M>()
+            .map_err(|e| anyhow::anyhow!("{}: {keys}: {e}", self.name))?;
+        let bytes = size.reals as u128 * 8 + size.indices as u128 * 4;
+        if bytes > u128::from(max_bytes) {
+            anyhow::bail!(
+                "{}: {keys}: the simulation state would take {:.3} GiB, more than the limit of {} GiB",
+                self.name,
+                bytes as f64 / f64::from(1u32 << 30),
+                max_bytes as f64 / f64::from(1u32 << 30)
+            );
+        }
+        Ok(size)
+    }
+
     pub(super) fn check_with_kernel(&self) -> Result<(), SetupError> {
         fn try_new<M: Model>(r: &Resolved) -> Result<(), SetupError> {
             // Sim::new checks the scene against the capacity; the buffers it needs are sized
             // from the capacity, so this allocates what a run would.
             r.scene.validate()?;
-            let size = r.capacity.storage::<M>();
+            let size = r.capacity.try_storage::<M>()?;
             let mut reals = vec![0.0f64; size.reals];
             let mut idx = vec![0u32; size.indices];
             Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut idx).map(|_| ())
@@ -18,6 +52,64 @@ impl Resolved {
             ModelKind::Frictional => try_new::<Frictional>(self),
             ModelKind::Smooth => try_new::<Smooth>(self),
         }
+    }
+
+    /// Whether the wall speed U can be resolved: `Err` (refused) if the wall moves more than
+    /// half a diameter per step (|U| dt > sigma / 2), or if its bumps pass a disc in less
+    /// than a contact time (sigma / U < t_c of a wall contact: the bumps no longer grip the
+    /// gas, so the walls stop heating it); a warning if an impact at U compresses a contact by
+    /// more than a tenth of a diameter (the undamped peak overlap U / omega_0 = U t_c / pi
+    /// with omega_0 = pi / t_c, an upper estimate for the damped contact).
+    pub fn wall_speed(&self) -> Result<Option<String>, String> {
+        let s = &self.scene;
+        let sigma = s.contact.diameter;
+        let u = match s.boundary {
+            Boundary::Walls(w) => w.speed,
+            Boundary::LeesEdwards { speed } => speed,
+        }
+        .abs();
+        if u.is_nan() || u * s.dt > 0.5 * sigma {
+            return Err(format!(
+                "the wall moves {:.3e} diameters per step (U dt / sigma, dt = {:.3e}); at most 0.5 can be resolved",
+                u * s.dt / sigma,
+                s.dt
+            ));
+        }
+        let Some(t_c) = self.wall_contact().map(|c| c.t_c) else {
+            return Ok(None);
+        };
+        if u > 0.0 && sigma / u < t_c {
+            return Err(format!(
+                "the wall bumps pass a disc in sigma / U = {:.4} time units, less than the contact time t_c = {t_c:.4} of a wall contact: the contacts cannot follow (keep U below sigma / t_c = {:.4})",
+                sigma / u,
+                sigma / t_c
+            ));
+        }
+        let overlap = u * t_c / std::f64::consts::PI / sigma;
+        Ok((overlap > 0.1).then(|| {
+            format!(
+                "impacts at the wall speed compress a contact by up to U t_c / pi = {overlap:.3} diameters (more than 0.1): the linear contact law is stretched; lower boundary.speed or raise contact.k_n"
+            )
+        }))
+    }
+
+    /// Whether the initial temperature can be resolved: the kernel refuses a start in which a
+    /// disc moves more than half a diameter per step (`InitError::TooHot`), and this refuses
+    /// the temperatures that make it possible at all: each velocity component is Gaussian with
+    /// standard deviation s = sqrt(theta / 2m), and 8 s beyond the bound sigma / (2 dt) leaves
+    /// a chance below 1e-7 (P(|z| > 8) = 1.2e-15 per component, 2 10^7 components at most) that
+    /// an accepted scene fails at its start.
+    pub fn hot_start(&self) -> Result<(), String> {
+        let s = &self.scene;
+        let sd = (self.temperature / (2.0 * s.mass)).sqrt();
+        let v_max = 0.5 * s.contact.diameter / s.dt;
+        if 8.0 * sd > v_max {
+            return Err(format!(
+                "the thermal speeds (standard deviation {sd:.3e} per component) reach half a diameter per step (sigma / (2 dt) = {v_max:.3e}) within 8 standard deviations: lower the temperature below {:.3e} or time.dt",
+                2.0 * s.mass * (v_max / 8.0).powi(2)
+            ));
+        }
+        Ok(())
     }
 
     /// Restitution and contact time of a particle pair (reduced mass m/2).

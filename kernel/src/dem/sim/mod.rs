@@ -151,23 +151,40 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     /// The checks of [`resume`](Self::resume): everything the hot loops index with must be in
     /// range (the identities a permutation, the current neighbour list well formed: rows
     /// increasing and within the capacity, every entry (i, j) with i < j < n, no two wall
-    /// discs, at most the capacity per row). The rows' entry owners are derived data and are
-    /// rebuilt here rather than trusted.
+    /// discs, at most the capacity per row), and the physical state (`validate`'s module doc:
+    /// finite, inside the box, below the speed bound). The rows' entry owners are derived data
+    /// and are rebuilt here rather than trusted.
     fn check_resumed(&mut self) -> Result<(), SetupError> {
         let bad = |what| Err(SetupError::BadCheckpoint { what });
         let (n, free) = (self.n, self.free);
         if self.clock.list > 1 {
             return bad("the clock's current list is neither 0 nor 1");
         }
-        // Identities: a permutation of 0..free (cell_of is scratch here, marked per identity).
+        // Identities: a permutation of 0..free. `cell_of` holds the last rebuild's order
+        // (values < n); each identity is marked in its top bit, which is cleared again, so the
+        // state is left exactly as saved and a run resumed at any step stays bit-identical.
+        const MARK: u32 = 1 << 31;
         let seen = &mut self.b.cell_of[..free];
-        seen.fill(0);
+        if seen.iter().any(|&c| c & MARK != 0) {
+            return bad("the rebuild order holds values beyond any disc index");
+        }
+        let mut permutation = true;
         for &id in &self.b.id[..free] {
             match seen.get_mut(id as usize) {
-                Some(s) if *s == 0 => *s = 1,
-                _ => return bad("the disc identities are not a permutation of the particles"),
+                Some(s) if *s & MARK == 0 => *s |= MARK,
+                _ => {
+                    permutation = false;
+                    break;
+                }
             }
         }
+        for s in seen.iter_mut() {
+            *s &= !MARK;
+        }
+        if !permutation {
+            return bad("the disc identities are not a permutation of the particles");
+        }
+        self.check_physical()?;
         if !self.clock.list_valid {
             return Ok(());
         }
@@ -332,7 +349,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     /// Random non-overlapping positions (random sequential addition, up to 10,000 tries per
     /// disc) and Maxwellian velocities of temperature `theta` = <|c|^2> (each component has
     /// variance theta / 2 for m = 1; in general theta / (2m)), with the mean velocity removed;
-    /// spins zero; walls at rest; time zero.
+    /// spins zero; walls at rest; time zero. A temperature that gives a disc faster than half a
+    /// diameter per step is [`InitError::TooHot`].
     pub fn randomize(&mut self, rng: &mut Rng, theta: R) -> Result<(), InitError> {
         if !(theta >= R::ZERO) || !theta.is_finite() {
             return Err(InitError::BadTemperature);
@@ -389,6 +407,13 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             for v in self.b.discs.vel[..f].iter_mut() {
                 *v = [v[0] - mx, v[1] - my];
             }
+        }
+        let v_max = self.scene.contact.diameter * R::HALF / self.scene.dt;
+        if !self.b.discs.vel[..f]
+            .iter()
+            .all(|&[vx, vy]| vx * vx + vy * vy <= v_max * v_max)
+        {
+            return Err(InitError::TooHot);
         }
         Ok(())
     }
@@ -459,5 +484,6 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
 mod contacts;
 mod rebuild;
 mod step;
+mod validate;
 
 use rebuild::fill_owners;
