@@ -277,11 +277,15 @@ fn sweep<R: Real>(
         let hit = t_up.min(t_lo).max(R::ZERO).min(len);
         carried |= hit < len;
         let u_hit = u + v * hit;
+        // Carried by an end, the stretch is that end or the free motion, whichever is shorter
+        // (the same thing in exact arithmetic; in floating point, a hit found within rounding of
+        // the interval's end must not jump the stretch to a far-away end).
+        let free_to = u_hit + v * (len - hit);
         let u_to = if hit < len {
             if t_up <= t_lo {
-                up1
+                up1.min(free_to)
             } else {
-                lo1
+                lo1.max(free_to)
             }
         } else {
             u_hit
