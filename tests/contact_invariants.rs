@@ -58,7 +58,8 @@
 //!   contact test `|d|^2 < sigma^2` misses overlapping pairs;
 //! - the linear law's force floor `-MAX` (`ContactLaw::force_floor`) turns an overflowing pull
 //!   (`k_n delta - w eta_n v_n = -inf`) into the finite `F_n = -MAX`, so `contact_checked`
-//!   returns `Ok` with a saturated force instead of `Overflow` (eta_n = 1e300, v_n = 1e10).
+//!   returns `Ok` with a saturated force instead of `Overflow` (eta_n = 1e300, v_n = 1e10; the
+//!   smooth model: a rotating one reports Overflow there, its Coulomb limit overflowing first).
 //!
 //! (A subnormal k_t once made 1/k_t infinite and, with mu = 0, stored a NaN history; the kernel
 //! now divides by k_t in the sliding branch, and the case is a seed. Distances whose square is
@@ -1133,8 +1134,12 @@ pub fn known_bug_cases() -> Vec<(&'static str, Case)> {
             }),
         ),
         (
+            // The smooth model: a rotating one now reports this input as Overflow, because
+            // the window's Coulomb limit overflows first (dem::friction); the normal force's
+            // saturation itself is unchanged.
             "linear-law-saturates-overflowing-pull",
             with(&|c| {
+                c.model = ModelKind::Smooth;
                 c.params.eta_n = 1e300;
                 c.kin.dvx = 1e10;
                 c.dt = 1e-3;

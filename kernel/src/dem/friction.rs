@@ -82,11 +82,12 @@ pub(crate) struct Window<R> {
     pub b: R,
 }
 
-/// The normal force over the window: F_n(tau) = f0 + rate tau, limited by the law.
+/// The normal force over the window: F_n(tau) = f0 - k_n v_n tau, limited by the law.
 #[derive(Clone, Copy, Debug)]
 struct Limit<R> {
     f0: R,
-    rate: R,
+    k_n: R,
+    v_n: R,
     mu: R,
     repulsive: bool,
 }
@@ -96,7 +97,7 @@ impl<R: Real> Limit<R> {
     /// is (0 times an overflowed force, outside the float range a simulation can reach), the
     /// limit is zero, so that the trial force is still clamped to something finite.
     fn at(&self, tau: R) -> R {
-        let f = self.f0 + self.rate * tau;
+        let f = self.force(tau);
         let f = if self.repulsive {
             f.max(R::ZERO)
         } else {
@@ -110,10 +111,16 @@ impl<R: Real> Limit<R> {
         }
     }
 
-    /// Where F_n = `level` (one of the kinks), if the rate is not zero.
+    /// F_n(tau), with v_n tau formed first (k_n v_n alone may overflow where the product with
+    /// tau does not).
+    fn force(&self, tau: R) -> R {
+        self.f0 - self.k_n * (self.v_n * tau)
+    }
+
+    /// Where F_n = `level` (one of the kinks), if F_n changes in time.
     fn time_of(&self, level: R) -> R {
-        if self.rate != R::ZERO {
-            (level - self.f0) / self.rate
+        if self.k_n * self.v_n != R::ZERO {
+            (self.f0 - level) / self.k_n / self.v_n
         } else {
             R::MAX
         }
@@ -136,7 +143,8 @@ pub(crate) fn tangential<R: Real>(
 ) -> Tangential<R> {
     let limit = Limit {
         f0: f_n0,
-        rate: -p.k_n * v_n,
+        k_n: p.k_n,
+        v_n,
         mu: p.mu,
         repulsive: p.normal_force == NormalForce::Repulsive,
     };
@@ -155,9 +163,24 @@ pub(crate) fn tangential<R: Real>(
             sliding: f_t != trial,
         };
     }
+    // The largest Coulomb limit over the window. Beyond the float range (only for inputs far
+    // outside any simulation: mu k_n |v_n| dt > MAX) no clamp can be computed: the force is
+    // reported as overflowed (infinite), which `contact_checked` turns into its Overflow error.
+    let reach = if p.mu > R::ZERO {
+        p.mu * (f_n0.abs() + p.k_n * (v_n.abs() * dt))
+    } else {
+        R::ZERO
+    };
+    if !(reach <= R::MAX) {
+        return Tangential {
+            f_t: R::MAX * R::TWO, // +inf
+            u_t,
+            sliding: true,
+        };
+    }
     let k = p.k_t;
     let (l_a, l_b) = (limit.at(a), limit.at(b));
-    let (f_a, f_b) = (limit.f0 + limit.rate * a, limit.f0 + limit.rate * b);
+    let (f_a, f_b) = (limit.force(a), limit.force(b));
     // F_n keeps its sign over [a, b], so L is linear there.
     let linear = (f_a > R::ZERO) == (f_b > R::ZERO);
     let stretch_end = u_t + v_t * (b - a);
