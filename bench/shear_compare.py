@@ -9,8 +9,12 @@ bench/lammps/in.shear-physics. For every run, the means over t >= FROM of
 
     E        total kinetic energy (translation + rotation)
     E_rot    rotational kinetic energy
-    u_wall   the mean x velocity in the slab next to each wall, (u_x(top) - u_x(bottom))/2
-             (1 would be no slip: the walls move at -+1)
+    u_wall   the mean x velocity of the first layer of discs at each wall, the second slab of
+             height 1 from the wall line (centres 1-2 diameters from it), as
+             (u_x(top) - u_x(bottom))/2 (1 would be no slip: the walls move at -+1). The first
+             slab holds only discs sunk into a gap between two wall bumps (0.1 of a disc on
+             average), whose mean is noise in one code and, with LAMMPS's per-sample averaging
+             of empty bins as zero, biased to 0 in the other
     P_xy, P_yy   slab-averaged stresses (granshear only: LAMMPS's per-atom virial is not
              reduced here)
 
@@ -50,7 +54,8 @@ def granshear_run(folder, t_from):
     stress = [r for r in read_csv(os.path.join(folder, "stress.csv")) if r["t"] >= t_from]
     if not energy or not prof:
         raise ValueError(f"{folder}: no rows at t >= {t_from}")
-    y_lo, y_hi = min(r["y"] for r in prof), max(r["y"] for r in prof)
+    ys = sorted({r["y"] for r in prof})
+    y_lo, y_hi = ys[1], ys[-2]
     lo = [r["ux"] for r in prof if r["y"] == y_lo]
     hi = [r["ux"] for r in prof if r["y"] == y_hi]
     out = {
@@ -94,9 +99,9 @@ def lammps_run(folder, t_from, dt):
         step, n, _ = lines[i].split()
         block = [l.split() for l in lines[i + 1:i + 1 + int(n)]]
         i += 1 + int(n)
-        if int(step) * dt >= t_from and block:
-            lo.append(float(block[0][3]))
-            hi.append(float(block[-1][3]))
+        if int(step) * dt >= t_from and len(block) > 3:
+            lo.append(float(block[1][3]))
+            hi.append(float(block[-2][3]))
     if not energy or not lo:
         raise ValueError(f"{folder}: no rows at t >= {t_from}")
     return {

@@ -768,7 +768,8 @@ fn check_tangential<R: Real>(
     // Coulomb over the step's window: |F_t| <= mu max |F_n(tau)| w, with w <= 3/2 the part of
     // the window in contact and |F_n(tau) - F_n(t_n)| <= k_n |v_n| dt over it.
     let f_phys = x(p.k_n * c.overlap).abs() + eta_n * big_v;
-    let reach = f_phys + k_n * big_v * dt;
+    // (v dt first: k_n v alone may underflow where the product with dt does not.)
+    let reach = f_phys + k_n * (big_v * dt);
     let bound = 1.5 * mu * reach;
     ensure!(
         le(
