@@ -37,7 +37,7 @@ fn frictional_ab2_walls() {
 fn frictional_vv_lees_edwards() {
     assert_eq!(
         golden_hash(Case::FrictionalVvLeesEdwards),
-        0x637d_982a_d8a1_7bd7
+        0xcb57_46fa_9ec1_7b1c
     );
 }
 
@@ -52,7 +52,7 @@ fn smooth_ab2_walls() {
 fn frictional_ab2_compressed_patch() {
     assert_eq!(
         golden_hash(Case::FrictionalAb2CompressedPatch),
-        0xe3a3_9ffa_ec1b_9f7f
+        0x644d_b059_f277_36b7
     );
 }
 

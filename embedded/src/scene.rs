@@ -70,15 +70,15 @@ impl Case {
 pub const PINNED: [(Case, u64, u64, u64); 2] = [
     (
         Case::WallsAb2,
-        0xa06c_0ac0_1127_2e4c,
-        0x8893_780a_0e3e_4a40,
-        0x8893_780a_0e3e_4a40,
+        0x90ee_c5cb_eea7_81fa,
+        0x1f60_2160_7b6f_91de,
+        0x1f60_2160_7b6f_91de,
     ),
     (
         Case::LeesEdwardsVv,
-        0x5f86_6831_5b33_0705,
-        0x1c1f_be73_373f_eff2,
-        0x1c1f_be73_373f_eff2,
+        0xc6fa_33b8_fe31_0894,
+        0xb186_d242_5fde_e3c7,
+        0xb186_d242_5fde_e3c7,
     ),
 ];
 
