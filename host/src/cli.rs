@@ -41,6 +41,15 @@ pub enum Command {
     /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and
     /// frictional), the shear cell slab by slab, each against both coefficient sets.
     Ladder(crate::ladder::LadderArgs),
+    /// A parameter sweep or seed ensemble: a base scene and a grid of overrides, expanded into
+    /// one scene per task with a manifest and a SLURM job-array script, run through GNU parallel.
+    Sweep(crate::sweep::SweepArgs),
+    /// Run one task of a sweep (what GNU parallel and the SLURM array run): skipped if
+    /// finished, resumed from its checkpoint if interrupted.
+    Task(crate::sweep::task::TaskArgs),
+    /// A sweep's finished runs as ensembles: means and standard errors over the seeds, block
+    /// errors within each run, plots with error bands, a table per swept parameter.
+    Aggregate(crate::aggregate::AggregateArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -60,6 +69,11 @@ pub fn dispatch(cli: Cli) -> Result<(), String> {
         Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Walled(args)) => crate::walled::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Ladder(args)) => crate::ladder::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Sweep(args)) => crate::sweep::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Aggregate(args)) => {
+            crate::aggregate::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Task(args)) => crate::sweep::task::run(&args).map_err(|e| format!("{e:#}")),
     }
 }
 

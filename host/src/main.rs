@@ -1,5 +1,6 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
+mod aggregate;
 mod analyse;
 mod bench;
 mod cli;
@@ -14,6 +15,7 @@ mod run;
 mod scene;
 mod stability;
 mod steady;
+mod sweep;
 mod threads;
 mod walled;
 

@@ -57,10 +57,11 @@ pub fn all(dir: &Path) -> Result<()> {
 }
 
 /// Window of the energy means (time units) and the plateau tolerance per window.
-const ENERGY_WINDOW: f64 = 100.0;
-const PLATEAU_TOL: f64 = 0.02;
+pub const ENERGY_WINDOW: f64 = 100.0;
+/// The plateau's relative tolerance per window (see [`crate::analyse::plateau`]).
+pub const PLATEAU_TOL: f64 = 0.02;
 /// Peaks closer than this many slabs are one cluster.
-const MERGE_SLABS: usize = 10;
+pub const MERGE_SLABS: usize = 10;
 
 /// The measured summary (see [`crate::analyse`]); also writes clusters.csv and clusters.svg.
 fn summary(dir: &Path) -> Result<String> {

@@ -19,7 +19,7 @@ use crate::output::spacetime;
 use crate::output::table::{read_columns, write_columns};
 
 /// Slabs closer to a wall than this (sigma) are left out of the bulk means.
-const WALL_LAYER: f64 = 5.0;
+pub const WALL_LAYER: f64 = 5.0;
 
 /// The particle density rho_p = m / (pi sigma^2 / 4) that turns DEM stresses into the kinetic
 /// theory's (README, "Units and conventions").

@@ -28,6 +28,18 @@ pub struct Series<'a> {
     pub style: Style,
 }
 
+/// A shaded band (an error band) between `lo` and `hi` over `x`, drawn under the series of the
+/// same index in its colour.
+#[derive(Debug, Clone, Copy)]
+pub struct Band<'a> {
+    /// x values.
+    pub x: &'a [f64],
+    /// Lower edge (same length as x).
+    pub lo: &'a [f64],
+    /// Upper edge (same length as x).
+    pub hi: &'a [f64],
+}
+
 /// Titles and axis labels of a plot.
 #[derive(Debug, Clone, Copy)]
 pub struct Plot<'a> {
@@ -88,6 +100,26 @@ fn tick(v: f64) -> String {
 
 /// Draws `series` into an SVG file at `path` (800 x 560 px).
 pub fn plot_svg(path: &Path, plot: &Plot<'_>, series: &[Series<'_>]) -> Result<()> {
+    plot_bands_svg(path, plot, &[], series)
+}
+
+/// Draws `series` over the shaded `bands` (band i in series i's colour) into an SVG file.
+pub fn plot_bands_svg(
+    path: &Path,
+    plot: &Plot<'_>,
+    bands: &[Band<'_>],
+    series: &[Series<'_>],
+) -> Result<()> {
+    for b in bands {
+        if b.x.len() != b.lo.len() || b.x.len() != b.hi.len() {
+            bail!(
+                "internal: a band of {} x values has edges of {} and {}",
+                b.x.len(),
+                b.lo.len(),
+                b.hi.len()
+            );
+        }
+    }
     for s in series {
         if s.x.len() != s.y.len() {
             bail!(
@@ -101,7 +133,14 @@ pub fn plot_svg(path: &Path, plot: &Plot<'_>, series: &[Series<'_>]) -> Result<(
     let Some(xr) = range(series.iter().flat_map(|s| s.x.iter().copied()), false) else {
         bail!("plot {}: no finite data", path.display());
     };
-    let Some(yr) = range(series.iter().flat_map(|s| s.y.iter().copied()), plot.log_y) else {
+    let band_y = bands.iter().flat_map(|b| b.lo.iter().chain(b.hi).copied());
+    let Some(yr) = range(
+        series
+            .iter()
+            .flat_map(|s| s.y.iter().copied())
+            .chain(band_y),
+        plot.log_y,
+    ) else {
         bail!("plot {}: no finite data", path.display());
     };
     let root = SVGBackend::new(path, (800, 560)).into_drawing_area();
@@ -124,6 +163,25 @@ pub fn plot_svg(path: &Path, plot: &Plot<'_>, series: &[Series<'_>]) -> Result<(
                 .x_label_formatter(&|v: &f64| tick(*v))
                 .draw()
                 .map_err(|e| err(&e))?;
+            for (i, b) in bands.iter().enumerate() {
+                let c = COLORS[i % COLORS.len()];
+                let ok = |y: f64| y.is_finite() && (!plot.log_y || y > 0.0);
+                let edge: Vec<(f64, f64)> = (0..b.x.len())
+                    .filter(|&k| b.x[k].is_finite() && ok(b.lo[k]) && ok(b.hi[k]))
+                    .map(|k| (b.x[k], b.lo[k]))
+                    .chain(
+                        (0..b.x.len())
+                            .rev()
+                            .filter(|&k| b.x[k].is_finite() && ok(b.lo[k]) && ok(b.hi[k]))
+                            .map(|k| (b.x[k], b.hi[k])),
+                    )
+                    .collect();
+                if edge.len() >= 3 {
+                    chart
+                        .draw_series(std::iter::once(Polygon::new(edge, c.mix(0.25).filled())))
+                        .map_err(|e| err(&e))?;
+                }
+            }
             for (i, s) in series.iter().enumerate() {
                 let c = COLORS[i % COLORS.len()];
                 let pts: Vec<(f64, f64)> = s
