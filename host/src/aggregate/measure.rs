@@ -7,8 +7,8 @@
 //!   the profiles P_xx, P_xy, P_yy(y);
 //! - contacts (thesis table 6.1) per energy row: particle pairs and wall pairs in contact, the
 //!   fraction of the particles in contact, the fraction of the particle contacts that are
-//!   binary (the rest many-body) and of all contacts that slide; each the time mean of the
-//!   per-row value;
+//!   binary (the rest many-body) and of all contacts that slide; the fractions pooled over the
+//!   window (a ratio of time means, as `granshear plot` and the thesis count them);
 //! - profiles nu, u_x, theta, omega(y): the time mean per slab;
 //! - the plateau's start (`granshear plot`'s 2 % rule over 100-unit windows) and the merger
 //!   time (from when there is one cluster in every profile interval to the end), both by the
@@ -17,7 +17,7 @@
 use anyhow::Result;
 
 use super::read::Run;
-use super::stats::{blocked, Blocked};
+use super::stats::{blocked, blocked_ratio, Blocked};
 use crate::analyse;
 use crate::output::spacetime;
 use crate::plot::{ENERGY_WINDOW, MERGE_SLABS, PLATEAU_TOL};
@@ -77,15 +77,17 @@ pub fn measure(run: &Run, t_min: f64) -> Result<Measured> {
     let c = &run.contacts;
     let rows: Vec<usize> = (0..c.rows()).filter(|&k| c.get("t")[k] >= t_min).collect();
     let n_free = r.scene.particles.max(1) as f64;
-    let per_row =
-        |f: &dyn Fn(usize) -> f64| blocked(&rows.iter().map(|&k| f(k)).collect::<Vec<_>>());
+    let col = |f: &dyn Fn(usize) -> f64| rows.iter().map(|&k| f(k)).collect::<Vec<_>>();
     let (pairs, walls) = (c.get("pairs"), c.get("wall_pairs"));
     let contacts = [
-        per_row(&|k| pairs[k]),
-        per_row(&|k| walls[k]),
-        per_row(&|k| c.get("in_contact")[k] / n_free),
-        per_row(&|k| c.get("binary")[k] / pairs[k].max(1.0)),
-        per_row(&|k| c.get("sliding")[k] / (pairs[k] + walls[k]).max(1.0)),
+        blocked(&col(&|k| pairs[k])),
+        blocked(&col(&|k| walls[k])),
+        blocked(&col(&|k| c.get("in_contact")[k] / n_free)),
+        blocked_ratio(&col(&|k| c.get("binary")[k]), &col(&|k| pairs[k])),
+        blocked_ratio(
+            &col(&|k| c.get("sliding")[k]),
+            &col(&|k| pairs[k] + walls[k]),
+        ),
     ];
 
     let p = &run.profiles;

@@ -23,8 +23,8 @@ pub struct Scalar {
     /// The standard error of the ensemble mean from the runs' block errors alone,
     /// sqrt(sum se_i^2) / n: what the time noise within the runs explains.
     pub within: f64,
-    /// Mean block length (samples) and the fewest blocks of any run.
-    pub block: (f64, usize),
+    /// Mean tau_int and block length (samples) and the fewest blocks of any run.
+    pub block: (f64, f64, usize),
 }
 
 /// The group's scalars: plateau energy, bulk stresses, contact statistics.
@@ -44,8 +44,9 @@ fn scalar(name: &'static str, runs: &[Measured], f: impl Fn(&Measured) -> Blocke
     Scalar {
         name,
         ensemble: ensemble(&b.iter().map(|x| x.estimate.mean).collect::<Vec<_>>()),
-        within: b.iter().map(|x| x.estimate.se.powi(2)).sum::<f64>().sqrt() / n,
+        within: b.iter().map(|x| x.se().powi(2)).sum::<f64>().sqrt() / n,
         block: (
+            b.iter().map(|x| x.tau_int).sum::<f64>() / n,
             b.iter().map(|x| x.block as f64).sum::<f64>() / n,
             b.iter().map(|x| x.blocks).min().unwrap_or(0),
         ),
@@ -196,24 +197,21 @@ pub fn write(
     // the scalars
     let _ = writeln!(
         s,
-        "| quantity | mean +- SE over seeds | SD over seeds | SE from the time noise alone | block length (samples), fewest blocks |\n| --- | --- | --- | --- | --- |"
+        "| quantity | mean +- SE over seeds | SD over seeds | SE from the runs' time noise alone | tau_int, block length (samples), fewest blocks |\n| --- | --- | --- | --- | --- |"
     );
     for q in scalars(runs) {
         let sd = q.ensemble.se * (q.ensemble.n as f64).sqrt();
-        let rough = if q.block.1 < MIN_BLOCKS {
-            " (rough)"
-        } else {
-            ""
-        };
+        let from_tau = if q.block.2 < MIN_BLOCKS { " (tau)" } else { "" };
         let _ = writeln!(
             s,
-            "| {} | {} | {:.2e} | {:.2e} | {:.0}, {}{rough} |",
+            "| {} | {} | {:.2e} | {:.2e}{from_tau} | {:.1}, {:.0}, {} |",
             q.name,
             pm(&q.ensemble),
             sd,
             q.within,
             q.block.0,
-            q.block.1
+            q.block.1,
+            q.block.2
         );
     }
     for (what, f) in [
@@ -259,6 +257,17 @@ fn ids(runs: &[Measured]) -> String {
         .join(", ")
 }
 
+/// The runs.csv columns of one quantity: time mean, block SE, tau SE, tau_int, block length.
+fn per_quantity(name: &str) -> [String; 5] {
+    [
+        name.to_string(),
+        format!("{name}_se_block"),
+        format!("{name}_se_tau"),
+        format!("{name}_tau_int"),
+        format!("{name}_block"),
+    ]
+}
+
 /// Picks one of a run's time means.
 type Pick = fn(&Measured) -> Blocked;
 
@@ -273,18 +282,10 @@ fn runs_csv(dir: &OutputDir, runs: &[Measured]) -> Result<()> {
         ("pxy", |m| m.bulk[1]),
     ];
     for (name, _) in &named {
-        heads.extend([
-            name.to_string(),
-            format!("{name}_se"),
-            format!("{name}_block"),
-        ]);
+        heads.extend(per_quantity(name));
     }
     for name in CONTACTS {
-        heads.extend([
-            name.to_string(),
-            format!("{name}_se"),
-            format!("{name}_block"),
-        ]);
+        heads.extend(per_quantity(name));
     }
     let mut cols: Vec<Vec<f64>> = vec![
         runs.iter().map(|m| m.id as f64).collect(),
@@ -299,6 +300,8 @@ fn runs_csv(dir: &OutputDir, runs: &[Measured]) -> Result<()> {
     let mut push = |get: &dyn Fn(&Measured) -> Blocked| {
         cols.push(runs.iter().map(|m| get(m).estimate.mean).collect());
         cols.push(runs.iter().map(|m| get(m).estimate.se).collect());
+        cols.push(runs.iter().map(|m| get(m).se_tau).collect());
+        cols.push(runs.iter().map(|m| get(m).tau_int).collect());
         cols.push(runs.iter().map(|m| get(m).block as f64).collect());
     };
     for (_, f) in &named {

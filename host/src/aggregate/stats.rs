@@ -18,7 +18,7 @@
 pub const WINDOW_C: f64 = 5.0;
 /// Block length in units of the integrated autocorrelation time.
 pub const BLOCK_PER_TAU: f64 = 5.0;
-/// Fewer blocks than this: the block error is flagged as rough.
+/// Fewer blocks than this: the error of the time mean comes from tau_int instead.
 pub const MIN_BLOCKS: usize = 8;
 
 /// A mean with its standard error.
@@ -43,6 +43,10 @@ pub struct Blocked {
     pub block: usize,
     /// Number of blocks used.
     pub blocks: usize,
+    /// The standard error from the autocorrelation time instead of blocks,
+    /// sqrt(tau_int s^2 / n) (Sokal 1996, eq. 3.21): still defined where the window holds too
+    /// few blocks.
+    pub se_tau: f64,
 }
 
 /// Mean and standard error s / sqrt(n) of independent values (NaNs skipped).
@@ -117,6 +121,60 @@ pub fn blocked(x: &[f64]) -> Blocked {
         tau_int: tau,
         block,
         blocks,
+        se_tau: se_from_tau(x, tau),
+    }
+}
+
+fn se_from_tau(x: &[f64], tau: f64) -> f64 {
+    let n = x.len();
+    if n < 2 {
+        return f64::NAN;
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let var = x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / (n - 1) as f64;
+    (tau * var / n as f64).sqrt()
+}
+
+impl Blocked {
+    /// The standard error of the time mean: from the blocks if there are at least
+    /// [`MIN_BLOCKS`], else from tau_int.
+    pub fn se(&self) -> f64 {
+        if self.blocks >= MIN_BLOCKS {
+            self.estimate.se
+        } else {
+            self.se_tau
+        }
+    }
+}
+
+/// The ratio of time means R = <a> / <b> of two series (a pooled fraction, e.g. binary contacts
+/// over all contacts) with its block error: tau_int and the block length from the linearised
+/// series a - R b (the delta method), the error from the spread of the blocks' own ratios.
+pub fn blocked_ratio(a: &[f64], b: &[f64]) -> Blocked {
+    let n = a.len().min(b.len());
+    let (sa, sb) = (a[..n].iter().sum::<f64>(), b[..n].iter().sum::<f64>());
+    let ratio = if sb != 0.0 { sa / sb } else { f64::NAN };
+    let z: Vec<f64> = (0..n).map(|k| a[k] - ratio * b[k]).collect();
+    let tau = tau_int(&z);
+    let block = ((BLOCK_PER_TAU * tau).ceil() as usize).clamp(1, n.max(1));
+    let blocks = n / block;
+    let ratios: Vec<f64> = (0..blocks)
+        .map(|j| {
+            let r = j * block..(j + 1) * block;
+            a[r.clone()].iter().sum::<f64>() / b[r].iter().sum::<f64>()
+        })
+        .collect();
+    let mean_b = sb / n.max(1) as f64;
+    Blocked {
+        estimate: Estimate {
+            mean: ratio,
+            se: ensemble(&ratios).se,
+            n,
+        },
+        tau_int: tau,
+        block,
+        blocks,
+        se_tau: se_from_tau(&z, tau) / mean_b.abs(),
     }
 }
 
@@ -147,6 +205,27 @@ mod tests {
         ((1.0 + phi) / (1.0 - phi)
             - 2.0 * phi * (1.0 - phi.powi(n as i32)) / (nf * (1.0 - phi).powi(2)))
             / nf
+    }
+
+    /// The pooled ratio of two iid series a = 2 b + noise: R = 2 within its error, and the
+    /// block and tau errors agree with the delta-method error sd(a - 2 b) / (sqrt(n) <b>)
+    /// within the sampling error of a standard deviation from the blocks, taken four times (the
+    /// tau error within 10 %, three times its sampling error sqrt((2M + 1) / n) at M ~ 5).
+    #[test]
+    fn ratio_of_means_with_its_error() {
+        let mut rng = Rng::new(3);
+        let n = 20_000;
+        let b: Vec<f64> = (0..n).map(|_| 10.0 + normal(&mut rng)).collect();
+        let a: Vec<f64> = b.iter().map(|x| 2.0 * x + normal(&mut rng)).collect();
+        let r = blocked_ratio(&a, &b);
+        let delta = 1.0 / ((n as f64).sqrt() * 10.0);
+        assert!((r.estimate.mean - 2.0).abs() < 5.0 * delta, "{r:?}");
+        let tol = 4.0 / (2.0 * (r.blocks - 1) as f64).sqrt();
+        assert!(
+            (r.estimate.se / delta - 1.0).abs() < tol,
+            "{r:?} vs {delta}"
+        );
+        assert!((r.se_tau / delta - 1.0).abs() < 0.1, "{r:?} vs {delta}");
     }
 
     #[test]
