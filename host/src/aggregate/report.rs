@@ -74,25 +74,12 @@ fn pointwise(series: &[&[f64]]) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Writes a line with its error band (x, mean, se) as a plot.
-fn band_plot(
-    path: &Path,
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    x: &[f64],
-    m: &[f64],
-    se: &[f64],
-) -> Result<()> {
+fn band_plot(path: &Path, plot: &Plot<'_>, x: &[f64], m: &[f64], se: &[f64]) -> Result<()> {
     let lo: Vec<f64> = m.iter().zip(se).map(|(a, b)| a - b).collect();
     let hi: Vec<f64> = m.iter().zip(se).map(|(a, b)| a + b).collect();
     plot_bands_svg(
         path,
-        &Plot {
-            title,
-            x_label,
-            y_label,
-            log_y: false,
-        },
+        plot,
         &[Band {
             x,
             lo: &lo,
@@ -141,9 +128,12 @@ pub fn write(
         )?;
         band_plot(
             &dir.file("energy.svg")?,
-            &format!("energy, {n} runs"),
-            "t",
-            "E",
+            &Plot {
+                title: &format!("energy, {n} runs"),
+                x_label: "t",
+                y_label: "E",
+                log_y: true,
+            },
             &t,
             &m,
             &se,
@@ -177,9 +167,12 @@ pub fn write(
             let (m, se) = pointwise(series);
             band_plot(
                 &dir.file(&format!("profile-{q}.svg"))?,
-                &format!("{q}(y) over t >= {t_min:.0}, {n} runs"),
-                "y",
-                q,
+                &Plot {
+                    title: &format!("{q}(y) over t >= {t_min:.0}, {n} runs"),
+                    x_label: "y",
+                    y_label: q,
+                    log_y: false,
+                },
                 y,
                 &m,
                 &se,
