@@ -122,7 +122,7 @@ pub fn run(args: &AggregateArgs) -> Result<()> {
             .push(m);
     }
     let mut summary = format!(
-        "# Ensembles of {}\n\n{} finished tasks of {} in {}, {} groups (tasks that differ only by seed). Errors: SE = standard error of the mean over the seeds; the errors within each run (time noise) are block-average errors with blocks of 5 integrated autocorrelation times tau_int, or, marked (tau), sqrt(tau_int s^2 / n) where the window holds fewer than {} such blocks.\n\n",
+        "# Ensembles of {}\n\n{} finished tasks of {} in {}, groups (tasks that differ only by seed): {}. Errors: SE = standard error of the mean over the seeds; the errors within each run (time noise) are block-average errors with blocks of 5 integrated autocorrelation times tau_int, or, marked (tau), sqrt(tau_int s^2 / n) where the window holds fewer than {} such blocks.\n\n",
         manifest.base,
         runs.len(),
         manifest.tasks.len(),
