@@ -106,7 +106,8 @@ pub fn chain(out: &Path, last: usize) -> Result<Vec<(usize, Option<u64>)>> {
     loop {
         let origin = read_origin(out, k)?;
         match origin.resumed_from {
-            Some(prev) if prev < k && chain.len() <= 10_000 => {
+            // prev < k: the chain walks strictly down, so it ends
+            Some(prev) if prev < k => {
                 chain.push((prev, Some(origin.start_step)));
                 k = prev;
             }
