@@ -9,7 +9,7 @@
 //!   fraction of the particles in contact, the fraction of the particle contacts that are
 //!   binary (the rest many-body) and of all contacts that slide; the fractions pooled over the
 //!   window (a ratio of time means, as `granshear plot` and the thesis count them);
-//! - profiles nu, u_x, theta, omega(y): the time mean per slab;
+//! - profiles nu, u_x, theta, omega(y): the time mean per slab, with its error;
 //! - the plateau's start (`granshear plot`'s 2 % rule over 100-unit windows) and the merger
 //!   time (from when there is one cluster in every profile interval to the end), both by the
 //!   definitions of [`crate::analyse`].
@@ -59,10 +59,19 @@ pub struct Measured {
     pub contacts: [Blocked; 5],
     /// Slab centres.
     pub y: Vec<f64>,
-    /// Time means of the [`PROFILES`] per slab.
-    pub profiles: [Vec<f64>; 4],
-    /// Time means of the [`STRESSES`] per slab.
-    pub stresses: [Vec<f64>; 3],
+    /// Time means of the [`PROFILES`] per slab, with their errors ([`Blocked::se`]).
+    pub profiles: [Slabs; 4],
+    /// Time means of the [`STRESSES`] per slab, with their errors.
+    pub stresses: [Slabs; 3],
+}
+
+/// A quantity's time mean per slab and its error from the run's time noise.
+#[derive(Debug, Clone, Default)]
+pub struct Slabs {
+    /// Time mean per slab.
+    pub mean: Vec<f64>,
+    /// Its error per slab (block average, or from tau_int where too few blocks).
+    pub se: Vec<f64>,
 }
 
 /// Measures `run` over t >= `t_min`.
@@ -91,7 +100,7 @@ pub fn measure(run: &Run, t_min: f64) -> Result<Measured> {
     ];
 
     let p = &run.profiles;
-    let mut profiles: [Vec<f64>; 4] = Default::default();
+    let mut profiles: [Slabs; 4] = Default::default();
     let mut y = Vec::new();
     let mut merged_from = None;
     if p.rows() > 0 {
@@ -118,7 +127,7 @@ pub fn measure(run: &Run, t_min: f64) -> Result<Measured> {
     }
 
     let s = &run.stress;
-    let mut stresses: [Vec<f64>; 3] = Default::default();
+    let mut stresses: [Slabs; 3] = Default::default();
     let mut bulk = [blocked(&[]), blocked(&[])];
     if s.rows() > 0 {
         let half = 0.5 * r.scene.height;
@@ -160,11 +169,21 @@ pub fn measure(run: &Run, t_min: f64) -> Result<Measured> {
     })
 }
 
-/// The mean over the intervals with t >= `t_min` of each slab of `g` (NaN if none).
-fn slab_means(g: &spacetime::Grid, t_min: f64) -> Vec<f64> {
+/// The mean over the intervals with t >= `t_min` of each slab of `g` with its error (NaN if
+/// there are no such intervals).
+fn slab_means(g: &spacetime::Grid, t_min: f64) -> Slabs {
     let nt = g.t.len();
     let cols: Vec<usize> = (0..nt).filter(|&i| g.t[i] >= t_min).collect();
-    (0..g.y.len())
-        .map(|j| cols.iter().map(|&i| g.values[j * nt + i]).sum::<f64>() / cols.len() as f64)
-        .collect()
+    let (mean, se) = (0..g.y.len())
+        .map(|j| {
+            let b = blocked(
+                &cols
+                    .iter()
+                    .map(|&i| g.values[j * nt + i])
+                    .collect::<Vec<_>>(),
+            );
+            (b.estimate.mean, b.se())
+        })
+        .unzip();
+    Slabs { mean, se }
 }

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use anyhow::Result;
 
-use super::measure::{Measured, CONTACTS, PROFILES, STRESSES};
+use super::measure::{Measured, Slabs, CONTACTS, PROFILES, STRESSES};
 use super::stats::{ensemble, Blocked, Estimate, MIN_BLOCKS};
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_bands_svg, Band, Plot, Series, Style};
@@ -149,22 +149,28 @@ pub fn write(
     if !y.is_empty() && runs.iter().all(|m| m.y == *y) {
         let mut cols: Vec<Vec<f64>> = vec![y.clone()];
         let mut names: Vec<String> = vec!["y".into()];
-        let quantities: Vec<(&str, Vec<&[f64]>)> = PROFILES
+        let quantities: Vec<(&str, Vec<&Slabs>)> = PROFILES
             .iter()
             .enumerate()
-            .map(|(k, q)| (*q, runs.iter().map(|m| m.profiles[k].as_slice()).collect()))
+            .map(|(k, q)| (*q, runs.iter().map(|m| &m.profiles[k]).collect()))
             .chain(
                 STRESSES
                     .iter()
                     .enumerate()
-                    .map(|(k, q)| (*q, runs.iter().map(|m| m.stresses[k].as_slice()).collect())),
+                    .map(|(k, q)| (*q, runs.iter().map(|m| &m.stresses[k]).collect())),
             )
             .collect();
-        for (q, series) in &quantities {
-            if series.iter().any(|v| v.len() != y.len()) {
+        for (q, slabs) in &quantities {
+            if slabs.iter().any(|v| v.mean.len() != y.len()) {
                 continue;
             }
-            let (m, se) = pointwise(series);
+            let (m, se) = pointwise(&slabs.iter().map(|v| v.mean.as_slice()).collect::<Vec<_>>());
+            // the error the runs' time noise alone gives the mean, sqrt(sum se_i^2) / n
+            let time_se: Vec<f64> = (0..y.len())
+                .map(|j| slabs.iter().map(|v| v.se[j].powi(2)).sum::<f64>().sqrt() / n as f64)
+                .collect();
+            // one run: the band is its time error
+            let band = if n > 1 { &se } else { &time_se };
             band_plot(
                 &dir.file(&format!("profile-{q}.svg"))?,
                 &Plot {
@@ -175,12 +181,10 @@ pub fn write(
                 },
                 y,
                 &m,
-                &se,
+                band,
             )?;
-            names.push(q.to_string());
-            names.push(format!("{q}_se"));
-            cols.push(m);
-            cols.push(se);
+            names.extend([q.to_string(), format!("{q}_se"), format!("{q}_se_time")]);
+            cols.extend([m, se, time_se]);
         }
         let refs: Vec<&[f64]> = cols.iter().map(|c| c.as_slice()).collect();
         let heads: Vec<&str> = names.iter().map(|c| c.as_str()).collect();
