@@ -50,6 +50,15 @@ pub enum Command {
     /// frictional), the shear cell slab by slab, each against both coefficient sets.
     #[command(allow_negative_numbers = true)]
     Ladder(crate::ladder::LadderArgs),
+    /// A parameter sweep or seed ensemble: a base scene and a grid of overrides, expanded into
+    /// one scene per task with a manifest and a SLURM job-array script, run through GNU parallel.
+    Sweep(crate::sweep::SweepArgs),
+    /// Run one task of a sweep (what GNU parallel and the SLURM array run): skipped if
+    /// finished, resumed from its checkpoint if interrupted.
+    Task(crate::sweep::task::TaskArgs),
+    /// A sweep's finished runs as ensembles: means and standard errors over the seeds, block
+    /// errors within each run, plots with error bands, a table per swept parameter.
+    Aggregate(crate::aggregate::AggregateArgs),
 }
 
 /// A failed command: the message and the exit status.
@@ -91,6 +100,11 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Walled(args)) => crate::walled::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Ladder(args)) => crate::ladder::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Sweep(args)) => crate::sweep::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Aggregate(args)) => {
+            crate::aggregate::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Task(args)) => crate::sweep::task::run(&args).map_err(|e| format!("{e:#}")),
     };
     done.map_err(Failure::from)
 }

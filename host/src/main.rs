@@ -1,5 +1,6 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
+mod aggregate;
 mod analyse;
 mod bench;
 mod cli;
@@ -15,6 +16,7 @@ mod relax;
 mod run;
 mod stability;
 mod steady;
+mod sweep;
 mod threads;
 mod walled;
 
