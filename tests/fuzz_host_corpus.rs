@@ -30,9 +30,11 @@ const TINY: &str = "[particles]\ncount = 12\n[box]\nwidth = 10.0\nheight = 10.0\
 fn scene_seeds() -> Vec<(String, Vec<u8>)> {
     let mut seeds: Vec<(String, Vec<u8>)> = Vec::new();
     let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
+    // The scene files themselves (scenes/sweeps/ holds sweep files, not scenes).
     let mut shipped: Vec<_> = fs::read_dir(&scenes)
         .unwrap()
         .map(|e| e.unwrap().path())
+        .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "toml"))
         .collect();
     shipped.sort();
     for p in shipped {
