@@ -187,9 +187,9 @@ fn set(scene: &mut Table, key: &str, value: Value, grid_keys: &[String]) -> Resu
     if parts.iter().any(|p| p.is_empty()) {
         bail!("not a scene key (empty part in a dotted key)");
     }
-    let (leaf, sections) = parts
-        .split_last()
-        .expect("split of a string is never empty");
+    let Some((leaf, sections)) = parts.split_last() else {
+        bail!("not a scene key (empty key)");
+    };
     let mut table = scene;
     for (depth, part) in sections.iter().enumerate() {
         let entry = table
