@@ -131,7 +131,7 @@ fn the_reference_meets_its_analytic_limits() {
 
 #[test]
 fn beta_at_the_production_step_is_the_converged_law() {
-    // dt = t_c/50, the shear cell's step: measured |beta - converged| <= 5.4e-4 over all
+    // dt = t_c/50, the shear cell's step: measured |beta - converged| <= 5.6e-4 over all
     // angles, both integrators and both force laws (docs/restitution.md); the docs claim 1e-3.
     for integrator in BOTH {
         for force in FORCES {
