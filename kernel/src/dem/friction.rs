@@ -93,11 +93,15 @@ struct Limit<R> {
 }
 
 impl<R: Real> Limit<R> {
-    /// mu |F_n(tau)| (mu max(F_n, 0) for the repulsive law). Never NaN: where the product
-    /// is (0 times an overflowed force, outside the float range a simulation can reach), the
-    /// limit is zero, so that the trial force is still clamped to something finite.
+    /// mu |F_n(tau)| (mu max(F_n, 0) for the repulsive law).
     fn at(&self, tau: R) -> R {
-        let f = self.force(tau);
+        self.of(self.force(tau))
+    }
+
+    /// The limit for a normal force `f`. Never NaN: where the product is (0 times an
+    /// overflowed force, outside the float range a simulation can reach), the limit is zero, so
+    /// that the trial force is still clamped to something finite.
+    fn of(&self, f: R) -> R {
         let f = if self.repulsive {
             f.max(R::ZERO)
         } else {
@@ -179,8 +183,8 @@ pub(crate) fn tangential<R: Real>(
         };
     }
     let k = p.k_t;
-    let (l_a, l_b) = (limit.at(a), limit.at(b));
     let (f_a, f_b) = (limit.force(a), limit.force(b));
+    let (l_a, l_b) = (limit.of(f_a), limit.of(f_b));
     // F_n keeps its sign over [a, b], so L is linear there.
     let linear = (f_a > R::ZERO) == (f_b > R::ZERO);
     let stretch_end = u_t + v_t * (b - a);
