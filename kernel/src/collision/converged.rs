@@ -41,7 +41,8 @@
 
 use super::normal::{reduced_mass, EndOfContact, NormalRestitution, RestitutionError};
 use super::tangential::inertia_factor;
-use crate::dem::params::{ContactParams, ParamError};
+use crate::dem::params::ParamError;
+use crate::dem::ContactParams;
 use crate::Real;
 
 /// The converged outcome of one collision.

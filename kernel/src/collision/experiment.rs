@@ -39,7 +39,7 @@
 //! ## Slip
 //!
 //! The pipeline does not expose per-contact slip, so the experiment re-evaluates the same pure
-//! contact law ([`contact`]) on the state each force evaluation sees (the state before an
+//! contact law ([`ContactLaw::force`]) on the state each force evaluation sees (the state before an
 //! Adams-Bashforth-2 step; for velocity Verlet the drifted position with the predicted velocity
 //! v + dt F/m, rebuilt bit for bit), carrying its own copy of the tangential history. Its
 //! touching/not-touching verdict is checked against the step's report every step
@@ -47,11 +47,8 @@
 //! is active with a non-zero normal force (a repulsive law at zero force also "caps" a zero
 //! tangential force, which is no slip).
 
-use crate::dem::contact::{contact, PairKinematics};
-use crate::dem::{
-    Boundary, Capacity, ContactLaw, ContactParams, Integrator, Model, Scene, SetupError, Sim,
-    StepError,
-};
+use crate::dem::contact::{ContactLaw, LinearSpringDashpot, PairKinematics};
+use crate::dem::{Boundary, Capacity, Integrator, Model, Scene, SetupError, Sim, StepError};
 use crate::Real;
 
 use super::normal::{reduced_mass, EndOfContact, NormalRestitution, RestitutionError};
@@ -62,12 +59,13 @@ pub const BOX: f64 = 10.0;
 /// Free steps before the touch (plus the impact's phase).
 pub const LEAD_STEPS: u32 = 3;
 
-/// What defines a collision experiment besides the impact: the contact law, the disc's mass and
-/// inertia, the integrator and the step.
+/// What defines a collision experiment besides the impact: the contact law `L` (the thesis's
+/// linear spring-dashpot unless named) and its parameters, the disc's mass and inertia, the
+/// integrator and the step.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CollisionSetup<R> {
+pub struct CollisionSetup<R: Real, L: ContactLaw<R> = LinearSpringDashpot<R>> {
     /// The contact law's parameters.
-    pub contact: ContactParams<R>,
+    pub contact: L::Params,
     /// Mass of each disc (> 0).
     pub mass: R,
     /// Moment of inertia of each disc (> 0); m sigma^2/8 for a disc, m sigma^2/10 for the
@@ -82,66 +80,12 @@ pub struct CollisionSetup<R> {
 }
 
 impl<R: Real> CollisionSetup<R> {
-    /// The contact law, mass, inertia, integrator and dt of a scene (the shear cell's, say).
-    pub fn from_scene(scene: &Scene<R>) -> Self {
-        let mut s = Self {
-            contact: scene.contact,
-            mass: scene.mass,
-            inertia: scene.inertia,
-            integrator: scene.integrator,
-            dt: scene.dt,
-            max_steps: 0,
-        };
-        s.max_steps = s.default_max_steps();
-        s
-    }
-
     /// The thesis's contact law and disc with `steps_per_contact` steps per t_c.
     pub fn thesis(integrator: Integrator, steps_per_contact: R) -> Self {
         let mut scene = Scene::thesis();
         scene.integrator = integrator;
         scene.dt = scene.contact_time() / steps_per_contact;
         Self::from_scene(&scene)
-    }
-
-    /// Sets dt to t_c / `steps_per_contact` (t_c of [`Scene::contact_time`]) and resets
-    /// `max_steps` to its default.
-    pub fn with_steps_per_contact(mut self, steps_per_contact: R) -> Self {
-        self.dt = self.scene().contact_time() / steps_per_contact;
-        self.max_steps = self.default_max_steps();
-        self
-    }
-
-    /// 100 contact times' worth of steps, and at least 1,000.
-    fn default_max_steps(&self) -> u32 {
-        let n = (R::from_f64(100.0) * self.scene().contact_time() / self.dt).to_f64();
-        if n.is_finite() && n > 1000.0 {
-            n.min(4e9) as u32
-        } else {
-            1000
-        }
-    }
-
-    /// The two-disc scene the experiment runs.
-    pub fn scene(&self) -> Scene<R> {
-        let mut s = Scene::thesis();
-        let side = R::from_f64(BOX) * self.contact.diameter;
-        s.contact = self.contact;
-        s.mass = self.mass;
-        s.inertia = self.inertia;
-        s.particles = 2;
-        s.width = side;
-        s.height = side;
-        s.boundary = Boundary::LeesEdwards { speed: R::ZERO };
-        s.integrator = self.integrator;
-        s.dt = self.dt;
-        s.skin = R::from_f64(0.4) * self.contact.diameter;
-        s
-    }
-
-    /// The capacity the caller sizes the storage with (`capacity().storage::<M>()`).
-    pub fn capacity() -> Capacity {
-        Capacity::new(2, 4, 64)
     }
 
     /// The analytic normal restitution for this setup's force law (its end criterion).
@@ -167,6 +111,62 @@ impl<R: Real> CollisionSetup<R> {
             inertia_factor(self.mass, c.diameter, self.inertia),
             &n,
         )
+    }
+}
+
+impl<R: Real, L: ContactLaw<R>> CollisionSetup<R, L> {
+    /// The contact law, mass, inertia, integrator and dt of a scene (the shear cell's, say).
+    pub fn from_scene(scene: &Scene<R, L>) -> Self {
+        let mut s = Self {
+            contact: scene.contact,
+            mass: scene.mass,
+            inertia: scene.inertia,
+            integrator: scene.integrator,
+            dt: scene.dt,
+            max_steps: 0,
+        };
+        s.max_steps = s.default_max_steps();
+        s
+    }
+
+    /// Sets dt to t_c / `steps_per_contact` (t_c of [`Scene::contact_time`]) and resets
+    /// `max_steps` to its default.
+    pub fn with_steps_per_contact(mut self, steps_per_contact: R) -> Self {
+        self.dt = self.scene().contact_time() / steps_per_contact;
+        self.max_steps = self.default_max_steps();
+        self
+    }
+
+    /// 100 contact times' worth of steps, and at least 1,000.
+    fn default_max_steps(&self) -> u32 {
+        let n = (R::from_f64(100.0) * self.scene().contact_time() / self.dt).to_f64();
+        if n.is_finite() && n > 1000.0 {
+            n.min(4e9) as u32
+        } else {
+            1000
+        }
+    }
+
+    /// The two-disc scene the experiment runs.
+    pub fn scene(&self) -> Scene<R, L> {
+        let mut s = Scene::with_contact(self.contact);
+        let sigma = L::diameter(&self.contact);
+        let side = R::from_f64(BOX) * sigma;
+        s.mass = self.mass;
+        s.inertia = self.inertia;
+        s.particles = 2;
+        s.width = side;
+        s.height = side;
+        s.boundary = Boundary::LeesEdwards { speed: R::ZERO };
+        s.integrator = self.integrator;
+        s.dt = self.dt;
+        s.skin = R::from_f64(0.4) * sigma;
+        s
+    }
+
+    /// The capacity the caller sizes the storage with (`capacity().storage::<M>()`).
+    pub fn capacity() -> Capacity {
+        Capacity::new(2, 4, 64)
     }
 }
 
@@ -309,7 +309,7 @@ struct Pair<R> {
 
 impl<R: Real> Pair<R> {
     /// Discs 0 and 1 by identity (the kernel may store them either way round).
-    fn read<M: Model>(sim: &Sim<'_, R, M>) -> Self {
+    fn read<M: Model, L: ContactLaw<R>>(sim: &Sim<'_, R, M, L>) -> Self {
         let p = sim.particles();
         let (a, b) = if p.id.first() == Some(&0) {
             (0, 1)
@@ -351,8 +351,8 @@ struct Shadow<R> {
 
 impl<R: Real> Shadow<R> {
     /// Evaluates the law on `p`; returns (touching, sliding).
-    fn eval<M: Model>(&mut self, law: &ContactLaw<R>, p: &Pair<R>, dt: R) -> (bool, bool) {
-        match contact::<R, M>(law, &p.kinematics(), self.u_t, dt) {
+    fn eval<M: Model, L: ContactLaw<R>>(&mut self, law: &L, p: &Pair<R>, dt: R) -> (bool, bool) {
+        match law.force::<M>(&p.kinematics(), self.u_t, dt) {
             Some(c) => {
                 self.u_t = c.u_t;
                 self.f = [c.fx, c.fy, c.torque];
@@ -382,7 +382,17 @@ impl<R: Real> Shadow<R> {
 /// assert!(out.slid() && (out.beta - (-1.0 + 1.1344 * 0.3)).abs() < 5e-3);
 /// ```
 pub fn collide<R: Real, M: Model>(
-    setup: &CollisionSetup<R>,
+    setup: &CollisionSetup<R, impl ContactLaw<R>>,
+    impact: &Impact<R>,
+    reals: &mut [R],
+    indices: &mut [u32],
+) -> Result<Outcome<R>, ExperimentError> {
+    run::<R, M, _>(setup, impact, reals, indices)
+}
+
+/// [`collide`] with the law named.
+fn run<R: Real, M: Model, L: ContactLaw<R>>(
+    setup: &CollisionSetup<R, L>,
     impact: &Impact<R>,
     reals: &mut [R],
     indices: &mut [u32],
@@ -404,7 +414,7 @@ pub fn collide<R: Real, M: Model>(
     if !(impact.phase >= R::ZERO && impact.phase < R::ONE) {
         return Err(ExperimentError::Impact("phase must lie in [0, 1)"));
     }
-    let sigma = setup.contact.diameter;
+    let sigma = L::diameter(&setup.contact);
     let half_d = sigma * R::HALF;
     let spin_sum = if M::ROTATION {
         impact.spins[0] + impact.spins[1]
@@ -431,7 +441,7 @@ pub fn collide<R: Real, M: Model>(
     let at_touch = [(c + half_d, R::ZERO), (c - half_d, R::ZERO)];
 
     let cap = CollisionSetup::<R>::capacity();
-    let mut sim = Sim::<R, M>::new(&scene, &cap, reals, indices)?;
+    let mut sim = Sim::<R, M, L>::new(&scene, &cap, reals, indices)?;
     for k in 0..2 {
         let pos = (
             at_touch[k].0 - v[k].0 * t_touch,
@@ -472,7 +482,7 @@ pub fn collide<R: Real, M: Model>(
                 (p, R::from_u32(steps) * dt)
             }
         };
-        let (touching, sliding) = shadow.eval::<M>(&law, &seen, dt);
+        let (touching, sliding) = shadow.eval::<M, L>(&law, &seen, dt);
         if touching != (report.contacts > 0) {
             return Err(ExperimentError::ShadowMismatch { step: steps });
         }

@@ -26,7 +26,8 @@
 //! [`NormalForce::Repulsive`]: crate::dem::NormalForce::Repulsive
 
 use super::oscillator::{Damping, Oscillator};
-use crate::dem::params::{NormalForce, ParamError};
+use crate::dem::params::ParamError;
+use crate::dem::NormalForce;
 use crate::Real;
 
 /// Restitution and contact time of an underdamped normal contact (overlap-zero criterion).

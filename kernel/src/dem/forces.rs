@@ -1,7 +1,7 @@
 //! The pair loop: the contact law over the neighbour list, accumulating forces and torques and
 //! updating each entry's tangential history, followed by the integrator's pass over the free
 //! discs (module [`integrate`](super::integrate), "Passes"). One monomorphic loop per
-//! (boundary, model, scheme).
+//! (boundary, model, contact law, scheme).
 //!
 //! The loop runs over the list's entries in order, flat (each entry knows its row, `owner`), so
 //! that the rows' varying lengths cost no branches. Summation order (pinned by the golden hashes):
@@ -10,10 +10,9 @@
 //! entries of rows k < i (as partner) and then those of its own row.
 
 use super::boundary::Images;
-use super::contact::{contact, ContactForce, PairKinematics};
+use super::contact::{ContactForce, ContactLaw, PairKinematics};
 use super::integrate::{Discs, Update};
 use super::model::Model;
-use super::params::ContactLaw;
 use crate::Real;
 
 /// The neighbour list the loop walks: entry p is the pair (owner[p], partner[p]).
@@ -46,8 +45,8 @@ impl<R: Real> Kinematics<'_, R> {
 /// Only the positions are read unless the pair touches (most listed pairs do not).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
-    law: &ContactLaw<R>,
+pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model, L: ContactLaw<R>>(
+    law: &L,
     images: &I,
     dt: R,
     i: usize,
@@ -55,7 +54,8 @@ pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
     discs: &Kinematics<'_, R>,
     history: Option<&mut R>,
 ) -> Option<(ContactForce<R>, [R; 2])> {
-    let d2 = law.params().diameter * law.params().diameter;
+    let sigma = L::diameter(law.params());
+    let d2 = sigma * sigma;
     let ([xi, yi], [xj, yj]) = (discs.pos[i], discs.pos[j]);
     let (dx, dy, dvx_image) = images.image(xi - xj, yi - yj, R::ZERO);
     if !(dx * dx + dy * dy < d2) {
@@ -73,7 +73,7 @@ pub(crate) fn pair_contact<R: Real, I: Images<R>, M: Model>(
         spin_sum: spin_i + spin_j,
     };
     let u_t = history.as_deref().copied().unwrap_or(R::ZERO);
-    let c = contact::<R, M>(law, &k, u_t, dt)?;
+    let c = law.force::<M>(&k, u_t, dt)?;
     if let Some(h) = history {
         *h = c.u_t;
     }
@@ -95,8 +95,8 @@ pub(crate) struct Sweep<R> {
 /// time). Invariant (from the list build): owners and partners are < n = pos.len(), and
 /// `owner`, `partner` (and for rotating models `history`) have the same length.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
-    law: &ContactLaw<R>,
+pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, L: ContactLaw<R>, U: Update<R>>(
+    law: &L,
     images: &I,
     wrap: &I,
     dt: R,
@@ -116,7 +116,7 @@ pub(crate) fn sweep<R: Real, I: Images<R>, M: Model, U: Update<R>>(
     let (force, torque) = (&mut *d.force, &mut *d.torque);
     let mut entry = |i: u32, j: u32, history: Option<&mut R>| {
         let (i, j) = (i as usize, j as usize);
-        if let Some((c, _)) = pair_contact::<R, I, M>(law, images, dt, i, j, &discs, history) {
+        if let Some((c, _)) = pair_contact::<R, I, M, L>(law, images, dt, i, j, &discs, history) {
             out.touching += 1;
             let [fxi, fyi] = force[i];
             force[i] = [fxi + c.fx, fyi + c.fy];

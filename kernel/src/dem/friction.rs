@@ -58,7 +58,7 @@
 //! step instead of on the step's grid: the tangential restitution at dt = t_c/50 is within
 //! 1e-3 of the converged value (tests/collision_tangential.rs).
 
-use super::params::{ContactParams, NormalForce};
+use super::contact::{ContactParams, NormalForce};
 use crate::Real;
 
 /// The tangential part of a contact's force over one step.

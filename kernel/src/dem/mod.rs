@@ -19,10 +19,12 @@ pub mod storage;
 pub mod stress;
 
 pub use boundary::{Boundary, WallParams};
+pub use contact::{
+    ContactLaw, ContactParams, HertzMindlin, HertzParams, LinearSpringDashpot, NormalForce,
+};
 pub use error::{InitError, SetupError, StepError};
 pub use model::{Frictional, Model, Smooth};
 pub use parallel::{Executor, InOrder, Job, Parallel};
-pub use params::{ContactLaw, ContactParams, NormalForce};
 pub use scene::{Integrator, Scene};
 pub use sim::{PairContact, Sim, StepReport};
 pub use storage::{Capacity, CapacityError};

@@ -17,10 +17,10 @@
 //! O(pairs)) whenever the neighbour list is.
 
 use super::boundary::Images;
+use super::contact::ContactLaw;
 use super::forces::{pair_contact, Kinematics};
 use super::integrate::{Discs, Update};
 use super::model::Model;
-use super::params::ContactLaw;
 use super::storage::{Capacity, CapacityError, StorageSize};
 use crate::Real;
 
@@ -138,8 +138,8 @@ pub(crate) fn build_incoming(
 }
 
 /// Phase 1: the contacts of rows `rows` (entries `first..` of the list).
-pub(crate) struct PairJob<'s, R, I, M> {
-    pub law: &'s ContactLaw<R>,
+pub(crate) struct PairJob<'s, R, I, M, L> {
+    pub law: &'s L,
     pub images: I,
     pub dt: R,
     pub pos: &'s [[R; 2]],
@@ -155,7 +155,7 @@ pub(crate) struct PairJob<'s, R, I, M> {
     pub model: core::marker::PhantomData<M>,
 }
 
-impl<R: Real, I: Images<R> + Send, M: Model> Job for PairJob<'_, R, I, M> {
+impl<R: Real, I: Images<R> + Send, M: Model, L: ContactLaw<R>> Job for PairJob<'_, R, I, M, L> {
     fn run(&mut self) {
         for i in self.rows.clone() {
             let discs = Kinematics {
@@ -167,7 +167,7 @@ impl<R: Real, I: Images<R> + Send, M: Model> Job for PairJob<'_, R, I, M> {
                 let j = self.partner[p] as usize;
                 let local = p - self.first;
                 let history = self.history.get_mut(local);
-                let force = match pair_contact::<R, I, M>(
+                let force = match pair_contact::<R, I, M, L>(
                     self.law,
                     &self.images,
                     self.dt,

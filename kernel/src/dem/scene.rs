@@ -1,9 +1,9 @@
 //! A scene: everything that defines a simulation except its state, checked once.
 
 use super::boundary::{Boundary, WallParams};
+use super::contact::{ContactLaw, ContactParams, LinearSpringDashpot};
 use super::error::SetupError;
-use super::params::{non_negative, positive, ContactLaw, ContactParams};
-use crate::collision::normal::NormalContact;
+use super::params::{non_negative, positive};
 use crate::Real;
 
 /// The time integrator (module [`integrate`](super::integrate)).
@@ -17,12 +17,13 @@ pub enum Integrator {
     VelocityVerlet,
 }
 
-/// A scene's parameters. Defaults follow the thesis (table 4.1, 4.2).
+/// A scene's parameters with contact law `L` (the thesis's linear spring-dashpot unless named).
+/// Defaults follow the thesis (table 4.1, 4.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Scene<R> {
+pub struct Scene<R: Real, L: ContactLaw<R> = LinearSpringDashpot<R>> {
     /// The contact law's parameters.
-    pub contact: ContactParams<R>,
+    pub contact: L::Params,
     /// Particle mass m (> 0). Thesis: 1.
     pub mass: R,
     /// Particle moment of inertia I (> 0). Thesis: m sigma^2 / 8 (a disc).
@@ -49,10 +50,15 @@ impl<R: Real> Scene<R> {
     /// The thesis's shear cell (tables 4.1, 4.2): 5000 discs in 180 x 180 between bumpy walls,
     /// Adams-Bashforth-2, dt = t_c / 50.
     pub fn thesis() -> Self {
-        let contact = ContactParams::thesis();
-        let t_c = NormalContact::new(contact.k_n, contact.eta_n, R::HALF)
-            .map(|c| c.t_c)
-            .unwrap_or(R::ONE);
+        Scene::with_contact(ContactParams::thesis())
+    }
+}
+
+impl<R: Real, L: ContactLaw<R>> Scene<R, L> {
+    /// The thesis's shear cell ([`Scene::thesis`]) with the contact law `contact` in place of
+    /// the thesis's, and dt = t_c / 50 of that law.
+    pub fn with_contact(contact: L::Params) -> Self {
+        let t_c = L::contact_time(&contact, R::HALF);
         Self {
             contact,
             mass: R::ONE,
@@ -67,22 +73,24 @@ impl<R: Real> Scene<R> {
         }
     }
 
-    /// The contact time t_c of two free discs (3.25); for a critically or overdamped law, the
-    /// undamped half period pi sqrt(M / k_n).
+    /// The contact time t_c of two free discs ([`ContactLaw::contact_time`]; for the linear
+    /// law (3.25), or for a critically or overdamped one the undamped half period
+    /// pi sqrt(M / k_n)).
     pub fn contact_time(&self) -> R {
-        let m_red = self.mass * R::HALF;
-        NormalContact::new(self.contact.k_n, self.contact.eta_n, m_red)
-            .map(|c| c.t_c)
-            .unwrap_or_else(|_| R::PI * (m_red / self.contact.k_n).sqrt())
+        L::contact_time(&self.contact, self.mass * R::HALF)
+    }
+
+    /// The disc diameter sigma (the contact law's).
+    #[inline(always)]
+    pub fn diameter(&self) -> R {
+        L::diameter(&self.contact)
     }
 
     /// Wall discs per wall: round(W / sigma) (0 for Lees-Edwards).
     pub fn wall_discs(&self) -> usize {
         match self.boundary {
             Boundary::Walls(_) => {
-                let n = (self.width / self.contact.diameter + R::HALF)
-                    .floor()
-                    .to_f64();
+                let n = (self.width / self.diameter() + R::HALF).floor().to_f64();
                 if n >= 1.0 {
                     n.min(1e9) as usize
                 } else {
@@ -99,8 +107,8 @@ impl<R: Real> Scene<R> {
     }
 
     /// Checks every parameter; returns the validated contact law.
-    pub fn validate(&self) -> Result<ContactLaw<R>, SetupError> {
-        let law = self.contact.validate()?;
+    pub fn validate(&self) -> Result<L, SetupError> {
+        let law = L::new(&self.contact)?;
         positive("mass", self.mass)?;
         positive("inertia", self.inertia)?;
         positive("width", self.width)?;
@@ -124,7 +132,7 @@ impl<R: Real> Scene<R> {
             Boundary::Walls(w) => w.speed,
             Boundary::LeesEdwards { speed } => speed,
         };
-        if !(speed * self.dt <= self.contact.diameter * R::HALF) {
+        if !(speed * self.dt <= self.diameter() * R::HALF) {
             return Err(SetupError::WallTooFast);
         }
         Ok(law)

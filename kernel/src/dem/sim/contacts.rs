@@ -3,7 +3,7 @@
 
 use super::*;
 
-impl<R: Real, M: Model> Sim<'_, R, M> {
+impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     /// Calls `visit` for every touching pair of the current neighbour list (nothing before the
     /// first step), with the contact law evaluated at the current state: the current overlap and
     /// relative velocity, the stored tangential displacement and no time step, i.e. the
@@ -45,10 +45,10 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
             };
             let touch = match self.scene.boundary {
                 Boundary::Walls(_) => {
-                    pair_contact::<R, _, M>(&self.law, &periodic, R::ZERO, i, j, &discs, h)
+                    pair_contact::<R, _, M, L>(&self.law, &periodic, R::ZERO, i, j, &discs, h)
                 }
                 Boundary::LeesEdwards { .. } => {
-                    pair_contact::<R, _, M>(&self.law, &le, R::ZERO, i, j, &discs, h)
+                    pair_contact::<R, _, M, L>(&self.law, &le, R::ZERO, i, j, &discs, h)
                 }
             };
             if let Some((force, branch)) = touch {
@@ -63,16 +63,17 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
         }
     }
 
-    /// The elastic energy stored in the contacts: sum over touching pairs of k_n delta^2 / 2
-    /// plus, for rotating models, k_t u_t^2 / 2 (the tangential springs' stored histories). With
-    /// the kinetic energies it is the conserved total of an elastic (eta = 0), frictionless gas.
+    /// The elastic energy stored in the contacts ([`ContactLaw::energy`]; for the linear law
+    /// the sum over touching pairs of k_n delta^2 / 2 plus, for rotating models, k_t u_t^2 / 2
+    /// of the tangential springs' stored histories). With the kinetic energies it is the
+    /// conserved total of an elastic (eta = 0), frictionless gas.
     pub fn contact_energy(&self) -> R {
-        let p = self.scene.contact;
         let mut energy = R::ZERO;
         self.for_each_contact(|c| {
-            energy += R::HALF * p.k_n * c.force.overlap * c.force.overlap;
+            let [normal, tangential] = self.law.energy(c.force.overlap, c.history);
+            energy += normal;
             if M::ROTATION {
-                energy += R::HALF * p.k_t * c.history * c.history;
+                energy += tangential;
             }
         });
         energy

@@ -15,13 +15,13 @@ use core::marker::PhantomData;
 use super::boundary::{wrap, Boundary, Images, LeesEdwards, PeriodicX, WallParams, WallState};
 use super::cells::Grid;
 use super::contact::ContactForce;
+use super::contact::{ContactLaw, LinearSpringDashpot};
 use super::error::{InitError, SetupError, StepError};
 use super::forces::{pair_contact, sweep, Kinematics, Rows, Sweep};
 use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
 use super::neighbours::{carry_history, gather, CellLists, ListRef, Search};
 use super::parallel::{build_incoming, gathered, DiscJob, Executor, PairJob, Parallel, MAX_JOBS};
-use super::params::ContactLaw;
 use super::scene::{Integrator, Scene};
 use super::storage::{Buffers, Capacity, CapacityError};
 use crate::rng::Rng;
@@ -79,11 +79,12 @@ pub struct StepReport {
     pub rebuilt: bool,
 }
 
-/// A simulation of scene `Scene` with model `M` in borrowed storage.
+/// A simulation of a [`Scene`] with model `M` and contact law `L` (the thesis's linear
+/// spring-dashpot unless named) in borrowed storage.
 #[derive(Debug)]
-pub struct Sim<'a, R: Real, M: Model> {
-    scene: Scene<R>,
-    law: ContactLaw<R>,
+pub struct Sim<'a, R: Real, M: Model, L: ContactLaw<R> = LinearSpringDashpot<R>> {
+    scene: Scene<R, L>,
+    law: L,
     b: Buffers<'a, R>,
     grid: Grid<R>,
     per_row: usize,
@@ -109,12 +110,12 @@ pub struct ParticleView<'s, R> {
     pub spin: &'s [R],
 }
 
-impl<'a, R: Real, M: Model> Sim<'a, R, M> {
+impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
     /// Checks the scene against the capacity and carves the caller's buffers (sized by
     /// [`Capacity::storage`]). The discs start at rest at the origin: place them with
     /// [`randomize`](Self::randomize) or [`set_particle`](Self::set_particle).
     pub fn new(
-        scene: &Scene<R>,
+        scene: &Scene<R, L>,
         cap: &Capacity,
         reals: &'a mut [R],
         indices: &'a mut [u32],
@@ -135,7 +136,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     /// neighbour lists with their tangential histories and the previous forces the integrator
     /// needs.
     pub fn resume(
-        scene: &Scene<R>,
+        scene: &Scene<R, L>,
         cap: &Capacity,
         reals: &'a mut [R],
         indices: &'a mut [u32],
@@ -210,7 +211,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     }
 
     /// Validates the scene against the capacity; returns the law and the cell grid.
-    fn check(scene: &Scene<R>, cap: &Capacity) -> Result<(ContactLaw<R>, Grid<R>), SetupError> {
+    fn check(scene: &Scene<R, L>, cap: &Capacity) -> Result<(L, Grid<R>), SetupError> {
         let law = scene.validate()?;
         let n = scene.discs();
         if n > cap.particles || n > u32::MAX as usize {
@@ -220,7 +221,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
             }
             .into());
         }
-        let cutoff = scene.contact.diameter + scene.skin;
+        let cutoff = scene.diameter() + scene.skin;
         let half = scene.height * R::HALF;
         let grid = match scene.boundary {
             Boundary::Walls(_) => Grid::new(scene.width, -half, half, cutoff, false, cap.cells)?,
@@ -235,8 +236,8 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     }
 
     fn assemble(
-        scene: &Scene<R>,
-        law: ContactLaw<R>,
+        scene: &Scene<R, L>,
+        law: L,
         b: Buffers<'a, R>,
         grid: Grid<R>,
         cap: &Capacity,
@@ -283,7 +284,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     }
 
     /// The scene.
-    pub fn scene(&self) -> &Scene<R> {
+    pub fn scene(&self) -> &Scene<R, L> {
         &self.scene
     }
 
@@ -338,10 +339,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
     fn free_region(&self) -> (R, R) {
         let half = self.scene.height * R::HALF;
         match self.scene.boundary {
-            Boundary::Walls(_) => (
-                -half + self.scene.contact.diameter,
-                half - self.scene.contact.diameter,
-            ),
+            Boundary::Walls(_) => (-half + self.scene.diameter(), half - self.scene.diameter()),
             Boundary::LeesEdwards { .. } => (-half, half),
         }
     }
@@ -358,7 +356,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
         self.reset_state();
         let (y_lo, y_hi) = self.free_region();
         let lx = self.scene.width;
-        let d2 = self.scene.contact.diameter.sq();
+        let d2 = self.scene.diameter().sq();
         let images = PeriodicX {
             lx,
             half_lx: lx * R::HALF,
@@ -408,7 +406,7 @@ impl<'a, R: Real, M: Model> Sim<'a, R, M> {
                 *v = [v[0] - mx, v[1] - my];
             }
         }
-        let v_max = self.scene.contact.diameter * R::HALF / self.scene.dt;
+        let v_max = self.scene.diameter() * R::HALF / self.scene.dt;
         if !self.b.discs.vel[..f]
             .iter()
             .all(|&[vx, vy]| vx * vx + vy * vy <= v_max * v_max)

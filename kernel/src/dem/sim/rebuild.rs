@@ -3,7 +3,7 @@
 
 use super::*;
 
-impl<R: Real, M: Model> Sim<'_, R, M> {
+impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     /// Rebuilds the neighbour list if the skin may have been crossed (or none exists), after
     /// putting the free discs in cell order (neighbours then sit close in memory). On error the
     /// discs are put back in their old order and the old list stays in force: the state is
@@ -16,7 +16,7 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
         }
         self.check_discs()?;
         let (n, free) = (self.n, self.free);
-        let cutoff = self.scene.contact.diameter + self.scene.skin;
+        let cutoff = self.scene.diameter() + self.scene.skin;
         let (periodic, le) = (self.periodic_x(), self.le_images());
         let had_list = self.clock.list_valid;
         let new = 1 - self.clock.list as usize;

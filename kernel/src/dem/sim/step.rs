@@ -3,7 +3,7 @@
 
 use super::*;
 
-impl<R: Real, M: Model> Sim<'_, R, M> {
+impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     /// Runs the pair loop and then `update` (module [`integrate`]); the walls' F_ex are then
     /// summed from their discs, whose accumulators are cleared. Discs that move are wrapped with
     /// the seam offset `wrap_offset` (that of the new time).
@@ -26,14 +26,14 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
         let (law, dt, free) = (&self.law, self.scene.dt, self.free);
         let out = match self.scene.boundary {
             Boundary::Walls(_) => {
-                sweep::<R, _, M, U>(law, &periodic, &periodic, dt, free, rows, &mut d, update)
+                sweep::<R, _, M, L, U>(law, &periodic, &periodic, dt, free, rows, &mut d, update)
             }
             Boundary::LeesEdwards { .. } => {
                 let wrap = LeesEdwards {
                     offset: wrap_offset,
                     ..le
                 };
-                sweep::<R, _, M, U>(law, &le, &wrap, dt, free, rows, &mut d, update)
+                sweep::<R, _, M, L, U>(law, &le, &wrap, dt, free, rows, &mut d, update)
             }
         };
         let nw = self.wall_discs;
@@ -114,7 +114,7 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
             &mut []
         };
         let mut out: &mut [[R; 3]] = &mut par.pair_force[..pairs];
-        let mut jobs = heapless::Vec::<PairJob<'_, R, I, M>, MAX_JOBS>::new();
+        let mut jobs = heapless::Vec::<PairJob<'_, R, I, M, L>, MAX_JOBS>::new();
         let mut row = 0;
         for k in 1..=par.jobs {
             let target = pairs * k / par.jobs;
@@ -239,7 +239,7 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
     }
 
     /// Thesis scheme (2.39)-(2.40): forces at t, then velocities and positions.
-    fn step_ab2<G: Engine<R, M>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
+    fn step_ab2<G: Engine<R, M, L>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
         let rebuilt = self.ensure_list()?;
         let (dt, m, i) = (self.scene.dt, self.scene.mass, self.scene.inertia);
         let first = !self.clock.forces_valid;
@@ -284,7 +284,7 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
 
     /// Velocity Verlet with the predicted velocity (module [`integrate`]): a drift pass, then
     /// the pair loop and the velocity correction.
-    fn step_vv<G: Engine<R, M>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
+    fn step_vv<G: Engine<R, M, L>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
         let mut rebuilt = false;
         if !self.clock.forces_valid {
             rebuilt |= self.ensure_list()?;
@@ -355,10 +355,10 @@ impl<R: Real, M: Model> Sim<'_, R, M> {
 }
 
 /// How a step computes its forces: the serial loop, or the two parallel phases.
-trait Engine<R: Real, M: Model> {
+trait Engine<R: Real, M: Model, L: ContactLaw<R>> {
     fn sweep<U: Update<R> + Send>(
         &mut self,
-        sim: &mut Sim<'_, R, M>,
+        sim: &mut Sim<'_, R, M, L>,
         update: U,
         wrap_offset: R,
     ) -> Sweep<R>;
@@ -366,10 +366,10 @@ trait Engine<R: Real, M: Model> {
 
 struct SerialEngine;
 
-impl<R: Real, M: Model> Engine<R, M> for SerialEngine {
+impl<R: Real, M: Model, L: ContactLaw<R>> Engine<R, M, L> for SerialEngine {
     fn sweep<U: Update<R> + Send>(
         &mut self,
-        sim: &mut Sim<'_, R, M>,
+        sim: &mut Sim<'_, R, M, L>,
         update: U,
         wrap_offset: R,
     ) -> Sweep<R> {
@@ -382,10 +382,12 @@ struct ParallelEngine<'p, 'a, R, E> {
     exec: &'p E,
 }
 
-impl<R: Real, M: Model, E: Executor> Engine<R, M> for ParallelEngine<'_, '_, R, E> {
+impl<R: Real, M: Model, L: ContactLaw<R>, E: Executor> Engine<R, M, L>
+    for ParallelEngine<'_, '_, R, E>
+{
     fn sweep<U: Update<R> + Send>(
         &mut self,
-        sim: &mut Sim<'_, R, M>,
+        sim: &mut Sim<'_, R, M, L>,
         update: U,
         wrap_offset: R,
     ) -> Sweep<R> {

@@ -13,14 +13,14 @@
 
 use super::*;
 
-impl<R: Real, M: Model> Sim<'_, R, M> {
+impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     /// The checks of the module doc.
     pub(super) fn check_physical(&self) -> Result<(), SetupError> {
         let bad = |what| Err(SetupError::BadCheckpoint { what });
         let s = &self.scene;
         let (half, width) = (s.height * R::HALF, s.width);
         let walls = matches!(s.boundary, Boundary::Walls(_));
-        let v_max = s.contact.diameter * R::HALF / s.dt;
+        let v_max = s.diameter() * R::HALF / s.dt;
         let spin_max = R::ONE / s.dt;
         let f = self.free;
         let d = &self.b.discs;
