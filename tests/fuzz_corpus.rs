@@ -120,7 +120,7 @@ fn known_bugs_are_still_present() {
 
 /// The known limitations as the failing cases they are: `cargo test -- --ignored` shows them.
 #[test]
-#[ignore = "known contact-law limitations, see tests/contact_invariants.rs"]
+#[ignore = "known contact-law limitations, see tests/contact_invariants/"]
 fn known_bugs_pass_the_strict_checker() {
     let failures: Vec<String> = files("known_bugs")
         .iter()
