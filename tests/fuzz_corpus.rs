@@ -1,6 +1,6 @@
-//! Replays the contact-law fuzz corpus through the same invariant checker the fuzz target uses
-//! (`granshear_tests::contact_invariants`), so `cargo test` on stable holds every case the fuzzer
-//! ever kept.
+//! Replays the contact-law fuzz corpus through the same invariant checkers the fuzz target uses
+//! (`granshear_tests::contact_invariants`: the linear law's, and the Hertz-Mindlin law's on the
+//! same inputs), so `cargo test` on stable holds every case the fuzzer ever kept.
 //!
 //! `fuzz/corpus/contact_law/` holds the hand-made seeds (`seed-<name>`, generated from
 //! `seed_cases()`) and the inputs a fuzz run found worth keeping (`fuzz/run.sh` minimises them).
@@ -10,8 +10,8 @@
 //! Regenerate the generated files with `GRANSHEAR_WRITE_SEEDS=1 cargo test --test fuzz_corpus`.
 
 use granshear_tests::contact_invariants::{
-    check_case, check_contact_case, check_contact_case_strict, decode, known_bug_cases, seed_cases,
-    Case,
+    check_case, check_contact_case, check_contact_case_strict, check_hertz_case, decode,
+    known_bug_cases, seed_cases, Case,
 };
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -87,6 +87,22 @@ fn every_corpus_file_satisfies_the_invariants() {
         .iter()
         .filter_map(|(path, bytes)| {
             check_contact_case(bytes)
+                .err()
+                .map(|e| format!("{}: {e}", path.display()))
+        })
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn every_corpus_and_known_bug_file_satisfies_the_hertz_invariants() {
+    // The same inputs through the Hertz-Mindlin law (its parameters from the case's).
+    let mut all = files("corpus");
+    all.extend(files("known_bugs"));
+    let failures: Vec<String> = all
+        .iter()
+        .filter_map(|(path, bytes)| {
+            check_hertz_case(bytes)
                 .err()
                 .map(|e| format!("{}: {e}", path.display()))
         })

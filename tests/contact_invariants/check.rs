@@ -3,11 +3,11 @@
 use super::*;
 
 /// What the checker knows about the geometry, computed carefully in f64.
-struct Geometry {
+pub(super) struct Geometry {
     /// |d|, accurate to an ulp (hypot).
     r: f64,
     /// The unit normal d / |d|, or (1, 0) for coincident centres (the kernel's convention).
-    n: (f64, f64),
+    pub(super) n: (f64, f64),
     coincident: bool,
     /// sigma^2 and |d|^2 are normal and finite: the contact test is reliable.
     detect_reliable: bool,
@@ -45,11 +45,65 @@ fn geometry(dx: f64, dy: f64, d: f64, precision: Precision) -> Geometry {
 
 /// `value <= tol`, or the checker's own f64 arithmetic overflowed (only far outside the safe
 /// domain), in which case the check says nothing.
-fn le(value: f64, tol: f64) -> bool {
+pub(super) fn le(value: f64, tol: f64) -> bool {
     !(value.is_finite() && tol.is_finite()) || value <= tol
 }
 
-pub(super) fn check_typed<R: Real, M: Model>(case: &Case, strict: bool) -> Result<(), String> {
+/// A contact law the checker knows: how a case's six parameters become the law's, which of
+/// them are in range, and the law's own invariants of a touching pair.
+pub(super) trait Checked<R: Real>: ContactLaw<R> {
+    /// The law's parameters from a case's (k_n, eta_n, k_t, eta_t, mu, sigma).
+    fn params_of(p: &ContactParams<R>) -> Self::Params;
+    /// Whether the law's validation must accept them.
+    fn in_range(p: &ContactParams<R>) -> bool;
+    /// The law's invariants of a touching pair (the frame ones already checked).
+    fn check_force<M: Model>(&self, t: &Touch<'_, R>) -> Result<(), String>;
+}
+
+/// A touching pair to check: the inputs, the law's result, the checker's geometry, and the
+/// precision's epsilon `e` and smallest subnormal `den`.
+pub(super) struct Touch<'a, R> {
+    pub kin: &'a PairKinematics<R>,
+    pub u_t: R,
+    pub dt: R,
+    pub c: &'a ContactForce<R>,
+    pub g: &'a Geometry,
+    pub strict: bool,
+    pub e: f64,
+    pub den: f64,
+}
+
+/// Finite and positive, or non-negative, in the precision.
+pub(super) fn positive<R: Real>(x: R) -> bool {
+    x.to_f64().is_finite() && x.to_f64() > 0.0
+}
+pub(super) fn non_negative<R: Real>(x: R) -> bool {
+    x.to_f64().is_finite() && x.to_f64() >= 0.0
+}
+
+impl<R: Real> Checked<R> for LinearSpringDashpot<R> {
+    fn params_of(p: &ContactParams<R>) -> ContactParams<R> {
+        *p
+    }
+
+    fn in_range(p: &ContactParams<R>) -> bool {
+        positive(p.k_n)
+            && non_negative(p.eta_n)
+            && non_negative(p.k_t)
+            && non_negative(p.eta_t)
+            && non_negative(p.mu)
+            && positive(p.diameter)
+    }
+
+    fn check_force<M: Model>(&self, t: &Touch<'_, R>) -> Result<(), String> {
+        check_linear::<R, M>(self.params(), t)
+    }
+}
+
+pub(super) fn check_typed<R: Real, M: Model, L: Checked<R>>(
+    case: &Case,
+    strict: bool,
+) -> Result<(), String> {
     let f = R::from_f64;
     let c = &case.params;
     let p = ContactParams::<R> {
@@ -71,15 +125,7 @@ pub(super) fn check_typed<R: Real, M: Model>(case: &Case, strict: bool) -> Resul
     let (u_t, dt) = (f(case.u_t), f(case.dt));
 
     let fin = |x: R| x.to_f64().is_finite();
-    let pos = |x: R| fin(x) && x.to_f64() > 0.0;
-    let nonneg = |x: R| fin(x) && x.to_f64() >= 0.0;
-    let valid = pos(p.k_n)
-        && nonneg(p.eta_n)
-        && nonneg(p.k_t)
-        && nonneg(p.eta_t)
-        && nonneg(p.mu)
-        && pos(p.diameter);
-    let law = match (p.validate(), valid) {
+    let law = match (L::new(&L::params_of(&p)), L::in_range(&p)) {
         (Ok(law), true) => law,
         (Err(_), false) => return Ok(()),
         (Ok(_), false) => return Err(format!("validate accepted out-of-range {p:?}")),
@@ -88,8 +134,8 @@ pub(super) fn check_typed<R: Real, M: Model>(case: &Case, strict: bool) -> Resul
 
     let inputs = [kin.dx, kin.dy, kin.dvx, kin.dvy, kin.spin_sum, u_t, dt];
     let finite_input = inputs.iter().all(|&x| fin(x));
-    let result = contact_checked::<R, M>(&law, &kin, u_t, dt);
-    let unchecked = contact::<R, M>(&law, &kin, u_t, dt);
+    let result = law.force_checked::<M>(&kin, u_t, dt);
+    let unchecked = law.force::<M>(&kin, u_t, dt);
     let negative_step = dt.to_f64() < 0.0;
 
     let out = match result {
@@ -159,7 +205,17 @@ pub(super) fn check_typed<R: Real, M: Model>(case: &Case, strict: bool) -> Resul
         );
         return Ok(());
     };
-    check_force::<R, M>(&p, &kin, u_t, dt, &c, &g, strict, e, den)?;
+    check_frame::<R, M>(p.diameter, &c, &g, strict, e, den)?;
+    law.check_force::<M>(&Touch {
+        kin: &kin,
+        u_t,
+        dt,
+        c: &c,
+        g: &g,
+        strict,
+        e,
+        den,
+    })?;
 
     // Equal and opposite: swapping i and j negates d and dv and keeps the spin sum.
     if !g.coincident {
@@ -170,7 +226,7 @@ pub(super) fn check_typed<R: Real, M: Model>(case: &Case, strict: bool) -> Resul
             dvy: -kin.dvy,
             spin_sum: kin.spin_sum,
         };
-        match contact_checked::<R, M>(&law, &swapped, u_t, dt) {
+        match law.force_checked::<M>(&swapped, u_t, dt) {
             Ok(Some(s)) => ensure!(
                 s.fx == -c.fx
                     && s.fy == -c.fy
@@ -188,12 +244,10 @@ pub(super) fn check_typed<R: Real, M: Model>(case: &Case, strict: bool) -> Resul
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
-fn check_force<R: Real, M: Model>(
-    p: &ContactParams<R>,
-    kin: &PairKinematics<R>,
-    u_t: R,
-    dt: R,
+/// The invariants of a touching pair every law shares: finite output, the overlap, the torque
+/// -(sigma/2) F_t, no tangential part for a smooth model, F = F_n n + F_t t.
+pub(super) fn check_frame<R: Real, M: Model>(
+    diameter: R,
     c: &ContactForce<R>,
     g: &Geometry,
     strict: bool,
@@ -206,7 +260,7 @@ fn check_force<R: Real, M: Model>(
         outs.iter().all(|&v| x(v).is_finite()),
         "non-finite output {c:?}"
     );
-    let d = x(p.diameter);
+    let d = x(diameter);
     let (f_n, f_t) = (x(c.f_n), x(c.f_t));
     let overlap = x(c.overlap);
 
@@ -229,15 +283,8 @@ fn check_force<R: Real, M: Model>(
         d - g.r
     );
 
-    if p.normal_force == NormalForce::Repulsive {
-        ensure!(f_n >= 0.0, "repulsive law pulls: F_n = {f_n:e}");
-    }
-    ensure!(
-        !(strict && c.f_n == -R::MAX),
-        "F_n saturated at -MAX: an overflowing pull reported as a finite force"
-    );
     // Torque, by construction of the same two roundings.
-    let torque = -(p.diameter * R::HALF) * c.f_t;
+    let torque = -(diameter * R::HALF) * c.f_t;
     ensure!(
         c.torque == torque,
         "torque {:e} != -(sigma/2) F_t = {:e}",
@@ -251,8 +298,6 @@ fn check_force<R: Real, M: Model>(
         );
     }
 
-    let (dvx, dvy) = (x(kin.dvx), x(kin.dvy));
-    let dv = dvx.hypot(dvy);
     let (nx, ny) = g.n;
     let (tx, ty) = (-ny, nx);
     // F = F_n n + F_t t with n, t the checker's orthonormal pair.
@@ -266,6 +311,35 @@ fn check_force<R: Real, M: Model>(
          vs (F_n, F_t) = ({f_n:e}, {f_t:e}), n = ({nx:e}, {ny:e})"
     );
 
+    Ok(())
+}
+
+/// The linear law's own invariants (module docs): the repulsive clamp, the dashpot's rate and
+/// weights, the tangential force.
+fn check_linear<R: Real, M: Model>(p: &ContactParams<R>, t: &Touch<'_, R>) -> Result<(), String> {
+    let Touch {
+        kin,
+        u_t,
+        dt,
+        c,
+        g,
+        strict,
+        e,
+        den,
+    } = *t;
+    let x = |v: R| v.to_f64();
+    let f_n = x(c.f_n);
+    if p.normal_force == NormalForce::Repulsive {
+        ensure!(f_n >= 0.0, "repulsive law pulls: F_n = {f_n:e}");
+    }
+    ensure!(
+        !(strict && c.f_n == -R::MAX),
+        "F_n saturated at -MAX: an overflowing pull reported as a finite force"
+    );
+    let (dvx, dvy) = (x(kin.dvx), x(kin.dvy));
+    let dv = dvx.hypot(dvy);
+    let (nx, ny) = g.n;
+    let (tx, ty) = (-ny, nx);
     // The normal dashpot: non-conservative rate (F_n - k_n delta) v_n <= 0, weight in
     // [1/2, 3/2].
     let k_delta = x(p.k_n * c.overlap);

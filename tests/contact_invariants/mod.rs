@@ -73,10 +73,10 @@
 // `ensure!(a <= b, ..)` fails on NaN on purpose; clippy reads the negation inside as `a > b`.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use granshear_kernel::dem::contact::{
-    contact, contact_checked, ContactError, ContactForce, PairKinematics,
+use granshear_kernel::dem::contact::{ContactError, ContactForce, ContactLaw, PairKinematics};
+use granshear_kernel::dem::{
+    ContactParams, Frictional, HertzMindlin, LinearSpringDashpot, Model, NormalForce, Smooth,
 };
-use granshear_kernel::dem::{ContactParams, Frictional, Model, NormalForce, Smooth};
 use granshear_kernel::Real;
 
 macro_rules! ensure {
@@ -89,6 +89,7 @@ macro_rules! ensure {
 
 mod check;
 mod decode;
+mod hertz;
 mod seeds;
 
 use check::check_typed;
@@ -249,11 +250,26 @@ pub fn check_contact_case_strict(bytes: &[u8]) -> Result<(), String> {
 
 /// Checks one case; `strict` also checks the known limitations.
 pub fn check_case(case: &Case, strict: bool) -> Result<(), String> {
+    type L<R> = LinearSpringDashpot<R>;
     let r = match (case.precision, case.model) {
-        (Precision::F64, ModelKind::Frictional) => check_typed::<f64, Frictional>(case, strict),
-        (Precision::F64, ModelKind::Smooth) => check_typed::<f64, Smooth>(case, strict),
-        (Precision::F32, ModelKind::Frictional) => check_typed::<f32, Frictional>(case, strict),
-        (Precision::F32, ModelKind::Smooth) => check_typed::<f32, Smooth>(case, strict),
-    };
+        (Precision::F64, ModelKind::Frictional) => check_typed::<f64, Frictional, L<f64>>,
+        (Precision::F64, ModelKind::Smooth) => check_typed::<f64, Smooth, L<f64>>,
+        (Precision::F32, ModelKind::Frictional) => check_typed::<f32, Frictional, L<f32>>,
+        (Precision::F32, ModelKind::Smooth) => check_typed::<f32, Smooth, L<f32>>,
+    }(case, strict);
     r.map_err(|e| format!("{e}\n  case: {case:?}"))
+}
+
+/// Checks the Hertz-Mindlin law's invariants (module `hertz`) on the case `bytes` decodes to:
+/// the same case, its parameters given to [`HertzMindlin`].
+pub fn check_hertz_case(bytes: &[u8]) -> Result<(), String> {
+    let case = decode(bytes);
+    type H<R> = HertzMindlin<R>;
+    let r = match (case.precision, case.model) {
+        (Precision::F64, ModelKind::Frictional) => check_typed::<f64, Frictional, H<f64>>,
+        (Precision::F64, ModelKind::Smooth) => check_typed::<f64, Smooth, H<f64>>,
+        (Precision::F32, ModelKind::Frictional) => check_typed::<f32, Frictional, H<f32>>,
+        (Precision::F32, ModelKind::Smooth) => check_typed::<f32, Smooth, H<f32>>,
+    }(&case, false);
+    r.map_err(|e| format!("Hertz-Mindlin: {e}\n  case: {case:?}"))
 }

@@ -188,10 +188,12 @@ impl<R: Real> ContactLaw<R> for HertzMindlin<R> {
         let limit = p.mu * f_n;
         let sliding = f_t.abs() > limit;
         if sliding {
+            // F_t = +-mu F_n directly rather than LAMMPS's F_t (mu F_n / |F_t|): the same in
+            // exact arithmetic, but the ratio underflows for a tiny limit and a huge trial force.
             let scale = limit / f_t.abs();
             let lag = p.eta_t * v_t / p.k_t;
             u = scale * (u + lag) - lag;
-            f_t *= scale;
+            f_t = if f_t < R::ZERO { -limit } else { limit };
         }
         Some(ContactForce {
             fx: f_n * nx + f_t * tx,
