@@ -13,7 +13,8 @@
 //! du/dt = -gamma_w (u - u_target) + F_ex / M_w,   M_w = mass_ratio * m * (discs in the wall)
 //! ```
 //!
-//! starting from rest, so the wall is at speed after a few 1/gamma_w. F_ex is the x force of the
+//! starting from rest, so the wall is at speed after a few 1/gamma_w. The walls are integrated
+//! with the particles' scheme ([`WallState`]'s steps for Adams-Bashforth-2 and velocity Verlet). F_ex is the x force of the
 //! particles on the wall's discs. The reduced mass of a particle-wall contact is then ~m, not
 //! m/2: the same k_n, eta_n give a higher restitution against the wall (e_wall = 0.9175 for the
 //! thesis's parameters), which is what granshear does; it does not "correct" the wall damping.
@@ -69,6 +70,40 @@ pub struct WallState<R> {
     pub a_prev: R,
     /// The x force F_ex of the particles on the wall in the last force computation.
     pub f_ex: R,
+}
+
+impl<R: Real> WallState<R> {
+    /// One Adams-Bashforth-2 step of the wall (the particles' scheme, thesis (2.39)-(2.40)) with
+    /// its acceleration `a` at the step's start (Euler on the `first` step); returns the
+    /// displacement.
+    #[inline(always)]
+    pub(crate) fn ab2_step(&mut self, a: R, first: bool, half_dt: R) -> R {
+        if first {
+            self.a_prev = a;
+        }
+        let u_new = self.u + half_dt * (R::from_f64(3.0) * a - self.a_prev);
+        let dx = half_dt * (self.u + u_new);
+        self.x += dx;
+        self.u = u_new;
+        self.a_prev = a;
+        dx
+    }
+
+    /// The velocity-Verlet drift with the predicted velocity: x += dt u + dt^2 a / 2,
+    /// u += dt a; returns the displacement.
+    #[inline(always)]
+    pub(crate) fn vv_drift(&mut self, a: R, dt: R) -> R {
+        let dx = dt * self.u + dt * R::HALF * dt * a;
+        self.x += dx;
+        self.u += dt * a;
+        dx
+    }
+
+    /// The velocity-Verlet correction u += dt (a_new - a_old) / 2.
+    #[inline(always)]
+    pub(crate) fn vv_correct(&mut self, a_old: R, a_new: R, dt: R) {
+        self.u += dt * R::HALF * (a_new - a_old);
+    }
 }
 
 /// How the pair loop finds the minimum image of a pair: the one generic seam between the

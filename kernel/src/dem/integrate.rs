@@ -102,9 +102,25 @@ impl<'s, R> Discs<'s, R> {
 
 /// What the integrator does with a disc whose total force is known.
 pub(crate) trait Update<R: Real>: Copy {
-    /// The translational update of one free disc with total force `f`: moves it (wrapping with
-    /// `wrap`) if the scheme does, stores `f` as the previous force `f_prev`, zeroes the
-    /// accumulator `acc`, and returns its squared displacement.
+    /// The scheme's move of one free disc with total force `f` and previous force `f_prev`:
+    /// updates the velocity and, if the scheme does, the position (wrapping with `wrap`);
+    /// returns the squared displacement.
+    fn kick<W: Images<R>>(
+        &self,
+        pos: &mut [R; 2],
+        vel: &mut [R; 2],
+        f: [R; 2],
+        f_prev: [R; 2],
+        wrap: &W,
+    ) -> R;
+
+    /// The scheme's spin update with total torque `t` and previous torque `t_prev`.
+    fn spin(&self, spin: &mut R, t: R, t_prev: R);
+
+    /// The translational update of one free disc ([`kick`](Update::kick)), then the
+    /// bookkeeping every scheme shares: `f` stored as the previous force `f_prev`, the
+    /// accumulator `acc` zeroed.
+    #[inline(always)]
     fn translate<W: Images<R>>(
         &self,
         pos: &mut [R; 2],
@@ -113,10 +129,20 @@ pub(crate) trait Update<R: Real>: Copy {
         acc: &mut [R; 2],
         f_prev: &mut [R; 2],
         wrap: &W,
-    ) -> R;
+    ) -> R {
+        let moved = self.kick(pos, vel, f, *f_prev, wrap);
+        *f_prev = f;
+        *acc = [R::ZERO; 2];
+        moved
+    }
 
     /// The rotational update of one free disc with total torque `t` (the same bookkeeping).
-    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R);
+    #[inline(always)]
+    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
+        self.spin(spin, t, *t_prev);
+        *t_prev = t;
+        *acc = R::ZERO;
+    }
 
     /// Finishes free disc i with its total force f and torque t; returns its squared
     /// displacement.
@@ -188,16 +214,15 @@ pub(crate) struct AdamsBashforth2<R> {
 
 impl<R: Real> Update<R> for AdamsBashforth2<R> {
     #[inline(always)]
-    fn translate<W: Images<R>>(
+    fn kick<W: Images<R>>(
         &self,
         pos: &mut [R; 2],
         vel: &mut [R; 2],
         f: [R; 2],
-        acc: &mut [R; 2],
-        f_prev: &mut [R; 2],
+        [px, py]: [R; 2],
         wrap: &W,
     ) -> R {
-        let ([vx, vy], [px, py]) = (*vel, *f_prev);
+        let [vx, vy] = *vel;
         let vx_new = vx + self.c_new * f[0] - self.c_old * px;
         let vy_new = vy + self.c_new * f[1] - self.c_old * py;
         let dx = self.half_dt * (vx + vx_new);
@@ -206,16 +231,12 @@ impl<R: Real> Update<R> for AdamsBashforth2<R> {
         let (x, y, vx) = wrap.wrap(x + dx, y + dy, vx_new);
         *pos = [x, y];
         *vel = [vx, vy_new];
-        *f_prev = f;
-        *acc = [R::ZERO; 2];
         dx * dx + dy * dy
     }
 
     #[inline(always)]
-    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
-        *spin += self.ci_new * t - self.ci_old * *t_prev;
-        *t_prev = t;
-        *acc = R::ZERO;
+    fn spin(&self, spin: &mut R, t: R, t_prev: R) {
+        *spin += self.ci_new * t - self.ci_old * t_prev;
     }
 }
 
@@ -228,27 +249,22 @@ pub(crate) struct VerletCorrect<R> {
 
 impl<R: Real> Update<R> for VerletCorrect<R> {
     #[inline(always)]
-    fn translate<W: Images<R>>(
+    fn kick<W: Images<R>>(
         &self,
         _: &mut [R; 2],
         vel: &mut [R; 2],
         f: [R; 2],
-        acc: &mut [R; 2],
-        f_prev: &mut [R; 2],
+        [px, py]: [R; 2],
         _: &W,
     ) -> R {
-        let ([vx, vy], [px, py]) = (*vel, *f_prev);
+        let [vx, vy] = *vel;
         *vel = [vx + self.c * (f[0] - px), vy + self.c * (f[1] - py)];
-        *f_prev = f;
-        *acc = [R::ZERO; 2];
         R::ZERO
     }
 
     #[inline(always)]
-    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
-        *spin += self.ci * (t - *t_prev);
-        *t_prev = t;
-        *acc = R::ZERO;
+    fn spin(&self, spin: &mut R, t: R, t_prev: R) {
+        *spin += self.ci * (t - t_prev);
     }
 }
 
@@ -258,25 +274,12 @@ pub(crate) struct StoreForce;
 
 impl<R: Real> Update<R> for StoreForce {
     #[inline(always)]
-    fn translate<W: Images<R>>(
-        &self,
-        _: &mut [R; 2],
-        _: &mut [R; 2],
-        f: [R; 2],
-        acc: &mut [R; 2],
-        f_prev: &mut [R; 2],
-        _: &W,
-    ) -> R {
-        *f_prev = f;
-        *acc = [R::ZERO; 2];
+    fn kick<W: Images<R>>(&self, _: &mut [R; 2], _: &mut [R; 2], _: [R; 2], _: [R; 2], _: &W) -> R {
         R::ZERO
     }
 
     #[inline(always)]
-    fn rotate(&self, _: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
-        *t_prev = t;
-        *acc = R::ZERO;
-    }
+    fn spin(&self, _: &mut R, _: R, _: R) {}
 }
 
 /// The velocity-Verlet drift with the predicted velocity, over the free discs:

@@ -1,6 +1,11 @@
 //! The simulation pipeline: one [`Sim::step`] runs, in a fixed order, the neighbour-list check
 //! (and rebuild), the pair loop, the integrator, the walls and the seams.
 //!
+//! Files: `step` (the step of each integrator), `phases` (the force computation split into
+//! jobs for [`Sim::step_parallel`]), `rebuild` (the neighbour list's rebuild and the reorder of
+//! the discs into cell order), `contacts` (the touching pairs at the current state), `init`
+//! (placing discs, [`Sim::randomize`]) and `resume` ([`Sim::resume`] and its validation).
+//!
 //! Storage order: indices 0..N are the free discs, then the lower wall's discs, then the upper
 //! wall's (walls only). Wall discs are integrated with their wall, never as particles.
 //!
@@ -130,86 +135,6 @@ impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
         Ok(sim)
     }
 
-    /// Continues a simulation from a checkpoint: `reals` and `indices` hold the buffers of a
-    /// `Sim` of the same scene, capacity and model (saved between steps) and `clock` its
-    /// [`Clock`]. The run then continues bit-identically: the buffers hold every disc, the
-    /// neighbour lists with their tangential histories and the previous forces the integrator
-    /// needs.
-    pub fn resume(
-        scene: &Scene<R, L>,
-        cap: &Capacity,
-        reals: &'a mut [R],
-        indices: &'a mut [u32],
-        clock: Clock<R>,
-    ) -> Result<Self, SetupError> {
-        let (law, grid) = Self::check(scene, cap)?;
-        let b = Buffers::carve::<M>(cap, reals, indices)?;
-        let mut sim = Self::assemble(scene, law, b, grid, cap, clock);
-        sim.check_resumed()?;
-        Ok(sim)
-    }
-
-    /// The checks of [`resume`](Self::resume): everything the hot loops index with must be in
-    /// range (the identities a permutation, the current neighbour list well formed: rows
-    /// increasing and within the capacity, every entry (i, j) with i < j < n, no two wall
-    /// discs, at most the capacity per row), and the physical state (`validate`'s module doc:
-    /// finite, inside the box, below the speed bound). The rows' entry owners are derived data
-    /// and are rebuilt here rather than trusted.
-    fn check_resumed(&mut self) -> Result<(), SetupError> {
-        let bad = |what| Err(SetupError::BadCheckpoint { what });
-        let (n, free) = (self.n, self.free);
-        if self.clock.list > 1 {
-            return bad("the clock's current list is neither 0 nor 1");
-        }
-        // Identities: a permutation of 0..free. `cell_of` holds the last rebuild's order
-        // (values < n); each identity is marked in its top bit, which is cleared again, so the
-        // state is left exactly as saved and a run resumed at any step stays bit-identical.
-        const MARK: u32 = 1 << 31;
-        let seen = &mut self.b.cell_of[..free];
-        if seen.iter().any(|&c| c & MARK != 0) {
-            return bad("the rebuild order holds values beyond any disc index");
-        }
-        let mut permutation = true;
-        for &id in &self.b.id[..free] {
-            match seen.get_mut(id as usize) {
-                Some(s) if *s & MARK == 0 => *s |= MARK,
-                _ => {
-                    permutation = false;
-                    break;
-                }
-            }
-        }
-        for s in seen.iter_mut() {
-            *s &= !MARK;
-        }
-        if !permutation {
-            return bad("the disc identities are not a permutation of the particles");
-        }
-        self.check_physical()?;
-        if !self.clock.list_valid {
-            return Ok(());
-        }
-        let l = self.clock.list as usize;
-        let (start, partner) = (&self.b.row_start[l][..=n], &self.b.partner[l]);
-        if start[0] != 0 || start[n] as usize > partner.len() {
-            return bad("the neighbour list's rows lie outside its storage");
-        }
-        for (i, row) in start.windows(2).enumerate() {
-            let (a, z) = (row[0] as usize, row[1] as usize);
-            if z < a || z - a > self.per_row {
-                return bad("a neighbour-list row is decreasing or longer than the capacity");
-            }
-            for &j in &partner[a..z] {
-                let j = j as usize;
-                if j <= i || j >= n || (i >= free && j >= free) {
-                    return bad("a neighbour-list entry is not a pair (i, j) with i < j < n");
-                }
-            }
-        }
-        fill_owners(start, self.b.owner);
-        Ok(())
-    }
-
     /// Validates the scene against the capacity; returns the law and the cell grid.
     fn check(scene: &Scene<R, L>, cap: &Capacity) -> Result<(L, Grid<R>), SetupError> {
         let law = scene.validate()?;
@@ -316,106 +241,6 @@ impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
         (&self.b.discs.pos[f..n], &self.b.discs.vel[f..n])
     }
 
-    /// Sets the free disc with identity `id` (ignored if there is none; the spin is ignored by
-    /// non-rotating models). x is wrapped into [0, W). Invalidates the neighbour list and the
-    /// stored forces.
-    pub fn set_particle(&mut self, id: usize, pos: (R, R), vel: (R, R), spin: R) {
-        let f = self.free;
-        let Some(i) = self.b.id[..f].iter().position(|&k| k as usize == id) else {
-            return;
-        };
-        let lx = self.scene.width;
-        self.b.discs.pos[i] = [pos.0 - lx * (pos.0 / lx).floor(), pos.1];
-        self.b.discs.vel[i] = [vel.0, vel.1];
-        if M::ROTATION {
-            self.b.discs.spin[i] = spin;
-        }
-        self.clock.list_valid = false;
-        self.clock.forces_valid = false;
-    }
-
-    /// The y range a free disc's centre may occupy: inside the walls' reach, or the whole
-    /// Lees-Edwards period.
-    fn free_region(&self) -> (R, R) {
-        let half = self.scene.height * R::HALF;
-        match self.scene.boundary {
-            Boundary::Walls(_) => (-half + self.scene.diameter(), half - self.scene.diameter()),
-            Boundary::LeesEdwards { .. } => (-half, half),
-        }
-    }
-
-    /// Random non-overlapping positions (random sequential addition, up to 10,000 tries per
-    /// disc) and Maxwellian velocities of temperature `theta` = <|c|^2> (each component has
-    /// variance theta / 2 for m = 1; in general theta / (2m)), with the mean velocity removed;
-    /// spins zero; walls at rest; time zero. A temperature that gives a disc faster than half a
-    /// diameter per step is [`InitError::TooHot`].
-    pub fn randomize(&mut self, rng: &mut Rng, theta: R) -> Result<(), InitError> {
-        if !(theta >= R::ZERO) || !theta.is_finite() {
-            return Err(InitError::BadTemperature);
-        }
-        self.reset_state();
-        let (y_lo, y_hi) = self.free_region();
-        let lx = self.scene.width;
-        let d2 = self.scene.diameter().sq();
-        let images = PeriodicX {
-            lx,
-            half_lx: lx * R::HALF,
-        };
-        let le = self.le_images();
-        const TRIES: u32 = 10_000;
-        for i in 0..self.free {
-            let mut placed = false;
-            for _ in 0..TRIES {
-                let x = rng.uniform::<R>() * lx;
-                let y = y_lo + rng.uniform::<R>() * (y_hi - y_lo);
-                let clear = (0..i).all(|j| {
-                    let [xj, yj] = self.b.discs.pos[j];
-                    let (dx, dy) = (x - xj, y - yj);
-                    let (dx, dy, _) = match self.scene.boundary {
-                        Boundary::Walls(_) => images.image(dx, dy, R::ZERO),
-                        Boundary::LeesEdwards { .. } => le.image(dx, dy, R::ZERO),
-                    };
-                    dx * dx + dy * dy >= d2
-                });
-                if clear {
-                    self.b.discs.pos[i] = [x, y];
-                    placed = true;
-                    break;
-                }
-            }
-            if !placed {
-                return Err(InitError::CannotPlace {
-                    placed: i,
-                    requested: self.free,
-                });
-            }
-        }
-        let scale = (theta / (R::TWO * self.scene.mass)).sqrt();
-        let f = self.free;
-        for i in 0..f {
-            let vx = scale * rng.normal::<R>();
-            self.b.discs.vel[i] = [vx, scale * rng.normal::<R>()];
-        }
-        if f > 0 {
-            let inv = R::ONE / R::from_u32(f as u32);
-            let [mx, my] = self.b.discs.vel[..f]
-                .iter()
-                .fold([R::ZERO; 2], |[sx, sy], &[vx, vy]| [sx + vx, sy + vy]);
-            let (mx, my) = (mx * inv, my * inv);
-            for v in self.b.discs.vel[..f].iter_mut() {
-                *v = [v[0] - mx, v[1] - my];
-            }
-        }
-        let v_max = self.scene.diameter() * R::HALF / self.scene.dt;
-        if !self.b.discs.vel[..f]
-            .iter()
-            .all(|&[vx, vy]| vx * vx + vy * vy <= v_max * v_max)
-        {
-            return Err(InitError::TooHot);
-        }
-        Ok(())
-    }
-
     fn le_images(&self) -> LeesEdwards<R> {
         let speed = match self.scene.boundary {
             Boundary::LeesEdwards { speed } => speed,
@@ -480,8 +305,10 @@ impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
 }
 
 mod contacts;
+mod init;
+mod phases;
 mod rebuild;
+mod resume;
 mod step;
-mod validate;
 
 use rebuild::fill_owners;
