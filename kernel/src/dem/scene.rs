@@ -50,15 +50,7 @@ impl<R: Real> Scene<R> {
     /// The thesis's shear cell (tables 4.1, 4.2): 5000 discs in 180 x 180 between bumpy walls,
     /// Adams-Bashforth-2, dt = t_c / 50.
     pub fn thesis() -> Self {
-        Scene::with_contact(ContactParams::thesis())
-    }
-}
-
-impl<R: Real, L: ContactLaw<R>> Scene<R, L> {
-    /// The thesis's shear cell ([`Scene::thesis`]) with the contact law `contact` in place of
-    /// the thesis's, and dt = t_c / 50 of that law.
-    pub fn with_contact(contact: L::Params) -> Self {
-        let t_c = L::contact_time(&contact, R::HALF);
+        let contact = ContactParams::thesis();
         Self {
             contact,
             mass: R::ONE,
@@ -68,8 +60,35 @@ impl<R: Real, L: ContactLaw<R>> Scene<R, L> {
             height: R::from_f64(180.0),
             boundary: Boundary::Walls(WallParams::thesis()),
             integrator: Integrator::AdamsBashforth2,
-            dt: t_c / R::from_f64(50.0),
+            dt: LinearSpringDashpot::contact_time(&contact, R::HALF) / R::from_f64(50.0),
             skin: R::from_f64(0.25),
+        }
+    }
+}
+
+impl<R: Real, L: ContactLaw<R>> Scene<R, L> {
+    /// The thesis's shear cell ([`Scene::thesis`]) with the contact law `contact` in place of
+    /// the thesis's, and dt = t_c / 50 of that law.
+    pub fn with_contact(contact: L::Params) -> Self {
+        let mut s = Scene::<R>::thesis().with_law::<L>(contact);
+        s.dt = L::contact_time(&contact, R::HALF) / R::from_f64(50.0);
+        s
+    }
+
+    /// This scene with the contact law `L2` and its parameters `contact` in place of this
+    /// one's; every other field as it is (dt included: check it with [`validate`](Self::validate)).
+    pub fn with_law<L2: ContactLaw<R>>(&self, contact: L2::Params) -> Scene<R, L2> {
+        Scene {
+            contact,
+            mass: self.mass,
+            inertia: self.inertia,
+            particles: self.particles,
+            width: self.width,
+            height: self.height,
+            boundary: self.boundary,
+            integrator: self.integrator,
+            dt: self.dt,
+            skin: self.skin,
         }
     }
 
