@@ -10,8 +10,9 @@
 //! - [`scalar`]: the float trait [`Real`] (f64 by default, f32 for small targets) and its math
 //!   backend (libm, or micromath for f32).
 //! - [`rng`]: a seeded, platform-independent random generator for initial states.
-//! - [`dem`]: the discrete element method for frictional, inelastic discs: the contact law
-//!   (thesis ch. 2), the particle storage, cell and neighbour lists, boundaries (bumpy walls with
+//! - [`dem`]: the discrete element method for frictional, inelastic discs: the contact laws
+//!   behind one trait ([`dem::ContactLaw`]: the thesis's linear spring-dashpot, ch. 2, and
+//!   Hertz-Mindlin as LAMMPS defines it), the particle storage, cell and neighbour lists, boundaries (bumpy walls with
 //!   their own equation of motion, Lees-Edwards), integrators (Adams-Bashforth-2, velocity
 //!   Verlet) and observables.
 //! - [`collision`]: what the contact law means for one collision (thesis ch. 3): the normal

@@ -11,7 +11,8 @@
 //!   limit);
 //! - a fresh contact (u_t = 0) opposes the slip, F_t v_t <= 0.
 //!
-//! Tolerances: relative 16 E on each product chain (the kernel forms a, the spring and the
+//! Where the trial force overflows the float type (inputs near its range), only the Coulomb
+//! bound holds. Tolerances: relative 16 E on each product chain (the kernel forms a, the spring and the
 //! dashpot in a few roundings each) and the smallest subnormal D times the factors involved.
 
 use super::check::{le, non_negative, positive, Checked, Touch};
@@ -91,6 +92,13 @@ impl<R: Real> Checked<R> for HertzMindlin<R> {
             return Ok(());
         }
         let (u_old, u_new, dt) = (x(u_t), x(c.u_t), x(dt));
+        // Where the trial force k_t u + eta_t v_t itself overflows the float type (inputs near
+        // its range, far beyond `safe_bound`), the rescaling factor is zero and only the
+        // Coulomb bound (above) holds.
+        let trial = k_t * (u_old.abs() + big_v * dt) + eta_t * big_v;
+        if trial.max(a * trial) > R::MAX.to_f64() / 4.0 {
+            return Ok(());
+        }
         if c.sliding {
             ensure!(
                 le(limit - f_t.abs(), 16.0 * e * limit + 8.0 * den),
