@@ -1,24 +1,11 @@
 //! The `granshear` command line: runs scenes, restitution experiments, theory and stability.
 
-mod aggregate;
 mod analyse;
-mod bench;
 mod cli;
-mod coefficients;
-mod collide;
-mod collide_convergence;
-mod ladder;
-mod limits;
+mod commands;
 mod output;
 mod plot;
-mod plot_stress;
-mod relax;
-mod run;
-mod stability;
-mod steady;
-mod sweep;
 mod threads;
-mod walled;
 
 use clap::Parser;
 /// The scene files, from the library (shared with the fuzz targets).

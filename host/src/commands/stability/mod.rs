@@ -8,7 +8,7 @@
 //! Growth rates are reported raw (at the given theta0) and divided by the shear rate a: since
 //! every rate scales as theta0^(1/2) (as does a), sigma / a depends on (k, nu0, e) only.
 
-use crate::coefficients::CoefficientsArg;
+use crate::cli::coefficients::CoefficientsArg;
 use crate::output::dir::OutputDir;
 use crate::output::heatmap::{self, ColourMap, Heatmap};
 use crate::output::lines;
@@ -136,7 +136,7 @@ pub struct DispersionArgs {
     #[arg(long, default_value_t = 2.0)]
     pub ky_max: f64,
     /// Number of k_y points.
-    #[arg(long, default_value_t = 400, value_parser = crate::limits::count::<u32>(2, 100_000, "rows of the table, each an eigenproblem"))]
+    #[arg(long, default_value_t = 400, value_parser = crate::cli::limits::count::<u32>(2, 100_000, "rows of the table, each an eigenproblem"))]
     pub points: u32,
     #[command(flatten)]
     pub common: Common,
@@ -152,7 +152,7 @@ pub struct KyGrid {
     #[arg(long, default_value_t = 1.0)]
     pub ky_max: f64,
     /// Cells along k_y.
-    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
+    #[arg(long, default_value_t = 256, value_parser = crate::cli::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub ny: usize,
 }
 
@@ -169,7 +169,7 @@ pub struct BandEArgs {
     #[arg(long, default_value_t = 0.995)]
     pub e_max: f64,
     /// Cells along e.
-    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
+    #[arg(long, default_value_t = 256, value_parser = crate::cli::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     #[command(flatten)]
     pub ky: KyGrid,
@@ -190,7 +190,7 @@ pub struct BandNuArgs {
     #[arg(long, default_value_t = 0.6)]
     pub nu_max: f64,
     /// Cells along nu0.
-    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
+    #[arg(long, default_value_t = 256, value_parser = crate::cli::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     #[command(flatten)]
     pub ky: KyGrid,
@@ -217,10 +217,10 @@ pub struct MapArgs {
     #[arg(long, default_value_t = 0.6)]
     pub nu_max: f64,
     /// Cells along e.
-    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
+    #[arg(long, default_value_t = 256, value_parser = crate::cli::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     /// Cells along nu0.
-    #[arg(long, default_value_t = 256, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
+    #[arg(long, default_value_t = 256, value_parser = crate::cli::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub ny: usize,
     #[command(flatten)]
     pub common: Common,
@@ -242,10 +242,10 @@ pub struct KelvinArgs {
     #[arg(long, default_value_t = 0.3)]
     pub ky_max: f64,
     /// Cells along k_x0.
-    #[arg(long, default_value_t = 128, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
+    #[arg(long, default_value_t = 128, value_parser = crate::cli::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub nx: usize,
     /// Cells along k_y0.
-    #[arg(long, default_value_t = 128, value_parser = crate::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
+    #[arg(long, default_value_t = 128, value_parser = crate::cli::limits::count::<usize>(1, 4096, "cells of a map, each an eigenproblem"))]
     pub ny: usize,
     /// Sample strains a t (comma-separated).
     #[arg(long, value_delimiter = ',', default_value = "0,1,2,4,8")]
@@ -290,13 +290,13 @@ pub struct ChannelArgs {
     #[arg(long, default_value_t = 0.995)]
     pub e_max: f64,
     /// Points along e.
-    #[arg(long, default_value_t = 100, value_parser = crate::limits::count::<usize>(2, 100_000, "rows of the table"))]
+    #[arg(long, default_value_t = 100, value_parser = crate::cli::limits::count::<usize>(2, 100_000, "rows of the table"))]
     pub points: usize,
     /// Largest k_y scanned for bands.
     #[arg(long, default_value_t = 2.0)]
     pub ky_max: f64,
     /// k_y scan points.
-    #[arg(long, default_value_t = 400, value_parser = crate::limits::count::<u32>(2, 100_000, "rows of the table, each an eigenproblem"))]
+    #[arg(long, default_value_t = 400, value_parser = crate::cli::limits::count::<u32>(2, 100_000, "rows of the table, each an eigenproblem"))]
     pub ky_points: u32,
     /// Channel height to compare with (the DEM's Delta).
     #[arg(long, default_value_t = 180.0)]

@@ -34,7 +34,7 @@ pub const GROUP: usize = 6;
 pub const WALL_LAYER: f64 = 5.0;
 
 /// The built-in smooth shear cell.
-const THESIS_SMOOTH: &str = include_str!("../../../scenes/thesis-smooth.toml");
+const THESIS_SMOOTH: &str = include_str!("../../../../scenes/thesis-smooth.toml");
 
 /// One group of slabs.
 #[derive(Clone, Copy, Debug)]
@@ -84,7 +84,7 @@ pub fn measure(args: &LadderArgs, dir: &OutputDir) -> Result<CellResult> {
                 args.cell_time,
                 out.display()
             );
-            crate::run::execute(&r, &out, args.force, 1, false)?;
+            crate::commands::run::execute(&r, &out, args.force, 1, false)?;
             out
         }
     };

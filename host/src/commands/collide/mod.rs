@@ -10,12 +10,14 @@
 //! branches with the sticking beta_0 (3.9); `slid` is the fraction of the contact's force
 //! evaluations that slid (0: stuck throughout, 1: slid throughout). `--convergence` instead
 //! tabulates the errors in e and beta against dt for both integrators, with the cost per
-//! collision (`convergence.csv`, [`crate::collide_convergence`]).
+//! collision (`convergence.csv`, [`crate::commands::collide::convergence`]).
 //!
 //! The contact law comes from flags or from a scene file (`--scene`, read by the same reader
 //! as `granshear run`: its `[contact]` table, and the disc's mass and inertia from
 //! `[particles]`, the integrator from the top level). Missing values take the thesis's; k_t and
 //! eta_t default to k_n/4 and eta_n/2 (3.24).
+
+mod convergence;
 
 use std::path::PathBuf;
 
@@ -69,7 +71,7 @@ pub struct CollideArgs {
     #[arg(long, value_enum, default_value_t = IntegratorArg::Ab2)]
     pub integrator: IntegratorArg,
     /// Time steps per contact time t_c (dt = t_c / this; at least 10, at most 100000).
-    #[arg(long, default_value_t = 1000.0, value_parser = crate::limits::real(9.999, 1e5, "steps of one two-body collision"))]
+    #[arg(long, default_value_t = 1000.0, value_parser = crate::cli::limits::real(9.999, 1e5, "steps of one two-body collision"))]
     pub steps_per_contact: f64,
     /// Contact-point relative speed |G| of the impacts. The line of centres turns by ~0.03 rad
     /// at speed 1, which moves beta by ~0.02 (docs/restitution.md); at 0.01 it does not matter.
@@ -82,7 +84,7 @@ pub struct CollideArgs {
     #[arg(long, default_value_t = 10.0)]
     pub cot_max: f64,
     /// Number of log-spaced impacts from --cot-min to --cot-max (at most 10000).
-    #[arg(long, default_value_t = 60, value_parser = crate::limits::count::<usize>(1, 10_000, "each point is a DEM collision"))]
+    #[arg(long, default_value_t = 60, value_parser = crate::cli::limits::count::<usize>(1, 10_000, "each point is a DEM collision"))]
     pub points: usize,
     /// Output folder.
     #[arg(long, default_value = "out/collide")]
@@ -207,7 +209,7 @@ pub fn run(a: &CollideArgs) -> Result<()> {
     let out = OutputDir::create(&a.out, a.force)?;
     if a.convergence {
         out.claim(&["convergence.csv"])?;
-        return crate::collide_convergence::convergence(&setup, &out);
+        return crate::commands::collide::convergence::convergence(&setup, &out);
     }
     if !(a.cot_min > 0.0 && a.cot_max > a.cot_min && a.cot_max.is_finite()) {
         bail!(

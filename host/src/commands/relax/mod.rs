@@ -5,7 +5,7 @@
 mod compare;
 mod initial;
 
-use crate::coefficients::{CoefficientsArg, RadialArg};
+use crate::cli::coefficients::{CoefficientsArg, RadialArg};
 use crate::output::dir::OutputDir;
 use crate::output::spacetime;
 use crate::output::table::write_commented;
@@ -39,10 +39,10 @@ pub struct RelaxArgs {
     #[arg(long, value_enum, default_value_t = Initial::Fit)]
     pub initial: Initial,
     /// Degree of the polynomial fit.
-    #[arg(long, default_value_t = 10, value_parser = crate::limits::count::<usize>(0, 64, "degree of the polynomial fit"))]
+    #[arg(long, default_value_t = 10, value_parser = crate::cli::limits::count::<usize>(0, 64, "degree of the polynomial fit"))]
     pub degree: usize,
     /// Running-mean width (slabs) for --initial binned.
-    #[arg(long, default_value_t = 5, value_parser = crate::limits::count::<usize>(1, 100_000, "slabs of the running mean"))]
+    #[arg(long, default_value_t = 5, value_parser = crate::cli::limits::count::<usize>(1, 100_000, "slabs of the running mean"))]
     pub smooth: usize,
     /// Equations: all of (5.51) in 1D, or the simplified ones of sec. 8.5.
     #[arg(long, value_enum, default_value_t = ModelArg::Full)]
@@ -76,7 +76,7 @@ pub struct RelaxArgs {
     #[arg(long, default_value_t = 180.0)]
     pub height: f64,
     /// Number of cells (at most 100000).
-    #[arg(long, default_value_t = 180, value_parser = crate::limits::count::<usize>(2, 100_000, "cells of the PDE grid"))]
+    #[arg(long, default_value_t = 180, value_parser = crate::cli::limits::count::<usize>(2, 100_000, "cells of the PDE grid"))]
     pub cells: usize,
     /// Mean area fraction of the uniform start.
     #[arg(long, default_value_t = 0.12)]

@@ -112,7 +112,7 @@ pub struct RunArgs {
     pub time: Option<f64>,
     /// Run for this many steps instead of the scene's length (with --resume: this many more
     /// after the checkpoint).
-    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = crate::limits::at_least(1))]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = crate::cli::limits::at_least(1))]
     pub steps: Option<u64>,
     /// Seed of the initial state instead of the scene's seed.
     #[arg(long, value_name = "S", conflicts_with = "resume")]

@@ -105,7 +105,7 @@ fn errors(ctx: &Context, rung: u32) -> String {
     match rung {
         1 => format!(
             "{} runs (seeds) per case, omega t_c = {} at the start; DEM values are means over the runs ± their standard error, each run's value the mean of its time blocks",
-            crate::ladder::HAFF_RUNS * ctx.seeds,
+            crate::commands::ladder::HAFF_RUNS * ctx.seeds,
             ctx.softness
         ),
         2 | 3 => format!(

@@ -1,8 +1,11 @@
 //! Command-line interface: one subcommand per job, each in its own module.
 
+pub mod coefficients;
+pub mod limits;
+
 use clap::{Parser, Subcommand};
 
-use crate::bench;
+use crate::commands::bench;
 
 /// granshear: simulate and understand sheared granular gases.
 #[derive(Debug, Parser)]
@@ -19,7 +22,7 @@ pub enum Command {
     /// Run a scene file: progress on the terminal, results (scene.toml, energy.csv,
     /// profiles.csv, dump.lammpstrj, plots) in a folder.
     #[command(allow_negative_numbers = true)]
-    Run(crate::run::RunArgs),
+    Run(crate::commands::run::RunArgs),
     /// Redraw the plots of a run (also while it is still running) from its files.
     #[command(allow_negative_numbers = true)]
     Plot(crate::plot::PlotArgs),
@@ -30,35 +33,35 @@ pub enum Command {
     /// (thesis ch. 3, fig. 3.3). Writes collide.csv (cot_gamma, beta_sim, beta_theory, beta_walton, e_sim,
     /// e_theory, slid = fraction of the contact's steps that slid) and beta.svg.
     #[command(allow_negative_numbers = true)]
-    Collide(crate::collide::CollideArgs),
+    Collide(crate::commands::collide::CollideArgs),
     /// Steady plane Couette flow from kinetic theory (thesis ch. 6), optionally fitted to a run.
     #[command(allow_negative_numbers = true)]
-    Steady(crate::steady::SteadyArgs),
+    Steady(crate::commands::steady::SteadyArgs),
     /// Linear stability of uniform shear (thesis ch. 7): dispersion, band maps, Kelvin modes,
     /// channel heights.
     #[command(allow_negative_numbers = true)]
-    Stability(crate::stability::StabilityArgs),
+    Stability(crate::commands::stability::StabilityArgs),
     /// The 1D time-dependent hydrodynamics with Johnson-Jackson walls (thesis ch. 8), from a
     /// uniform gas or a DEM run's profiles; with --compare, beside the DEM.
     #[command(allow_negative_numbers = true)]
-    Relax(crate::relax::RelaxArgs),
+    Relax(crate::commands::relax::RelaxArgs),
     /// The steady shear cell predicted by the theory with Johnson-Jackson walls (nothing
     /// fitted), from a DEM run's parameters, against that run's steady state.
     #[command(allow_negative_numbers = true)]
-    Walled(crate::walled::WalledArgs),
+    Walled(crate::commands::walled::WalledArgs),
     /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and
     /// frictional), the shear cell slab by slab, each against both coefficient sets.
     #[command(allow_negative_numbers = true)]
-    Ladder(crate::ladder::LadderArgs),
+    Ladder(crate::commands::ladder::LadderArgs),
     /// A parameter sweep or seed ensemble: a base scene and a grid of overrides, expanded into
     /// one scene per task with a manifest and a SLURM job-array script, run through GNU parallel.
-    Sweep(crate::sweep::SweepArgs),
+    Sweep(crate::commands::sweep::SweepArgs),
     /// Run one task of a sweep (what GNU parallel and the SLURM array run): skipped if
     /// finished, resumed from its checkpoint if interrupted.
-    Task(crate::sweep::task::TaskArgs),
+    Task(crate::commands::sweep::task::TaskArgs),
     /// A sweep's finished runs as ensembles: means and standard errors over the seeds, block
     /// errors within each run, plots with error bands, a table per swept parameter.
-    Aggregate(crate::aggregate::AggregateArgs),
+    Aggregate(crate::commands::aggregate::AggregateArgs),
 }
 
 /// A failed command: the message and the exit status.
@@ -79,7 +82,7 @@ impl From<String> for Failure {
 /// A run's error as a failure: an interrupted run exits with 128 + the signal's number.
 fn run_failure(e: anyhow::Error) -> Failure {
     let code = e
-        .downcast_ref::<crate::run::Interrupted>()
+        .downcast_ref::<crate::commands::run::Interrupted>()
         .map_or(1, |i| i.exit_code());
     Failure {
         message: format!("{e:#}"),
@@ -90,21 +93,43 @@ fn run_failure(e: anyhow::Error) -> Failure {
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> Result<(), Failure> {
     let done = match cli.command {
-        None => return crate::run::run_default().map(|_| ()).map_err(run_failure),
-        Some(Command::Run(args)) => return crate::run::run(&args).map(|_| ()).map_err(run_failure),
+        None => {
+            return crate::commands::run::run_default()
+                .map(|_| ())
+                .map_err(run_failure)
+        }
+        Some(Command::Run(args)) => {
+            return crate::commands::run::run(&args)
+                .map(|_| ())
+                .map_err(run_failure)
+        }
         Some(Command::Plot(args)) => crate::plot::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Bench(args)) => bench::run(&args),
-        Some(Command::Collide(args)) => crate::collide::run(&args).map_err(|e| format!("{e:#}")),
-        Some(Command::Steady(args)) => crate::steady::run(&args).map_err(|e| format!("{e:#}")),
-        Some(Command::Stability(args)) => crate::stability::run(args),
-        Some(Command::Relax(args)) => crate::relax::run(&args).map_err(|e| format!("{e:#}")),
-        Some(Command::Walled(args)) => crate::walled::run(&args).map_err(|e| format!("{e:#}")),
-        Some(Command::Ladder(args)) => crate::ladder::run(&args).map_err(|e| format!("{e:#}")),
-        Some(Command::Sweep(args)) => crate::sweep::run(&args).map_err(|e| format!("{e:#}")),
-        Some(Command::Aggregate(args)) => {
-            crate::aggregate::run(&args).map_err(|e| format!("{e:#}"))
+        Some(Command::Collide(args)) => {
+            crate::commands::collide::run(&args).map_err(|e| format!("{e:#}"))
         }
-        Some(Command::Task(args)) => crate::sweep::task::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Steady(args)) => {
+            crate::commands::steady::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Stability(args)) => crate::commands::stability::run(args),
+        Some(Command::Relax(args)) => {
+            crate::commands::relax::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Walled(args)) => {
+            crate::commands::walled::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Ladder(args)) => {
+            crate::commands::ladder::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Sweep(args)) => {
+            crate::commands::sweep::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Aggregate(args)) => {
+            crate::commands::aggregate::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Task(args)) => {
+            crate::commands::sweep::task::run(&args).map_err(|e| format!("{e:#}"))
+        }
     };
     done.map_err(Failure::from)
 }

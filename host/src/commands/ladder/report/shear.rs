@@ -1,7 +1,7 @@
 //! Rungs 2 and 3's files: `rung2-shear-smooth.*`, `rung3-shear-frictional.*`.
 
 use super::{base, comments, header, num, pct, pm, table, write_md, Context};
-use crate::ladder::shear::{smooth_equivalent, Measured, ShearRow, QUANTITIES};
+use crate::commands::ladder::shear::{smooth_equivalent, Measured, ShearRow, QUANTITIES};
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::write_commented;

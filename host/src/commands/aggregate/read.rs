@@ -10,11 +10,11 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 
+use crate::commands::run::{CONTACT_COLUMNS, ENERGY_COLUMNS};
+use crate::commands::sweep::manifest::Entry;
+use crate::commands::sweep::task::{self, part_dir, State};
 use crate::output::table::{read_columns, Columns};
-use crate::run::{CONTACT_COLUMNS, ENERGY_COLUMNS};
 use crate::scene::{self, Resolved};
-use crate::sweep::manifest::Entry;
-use crate::sweep::task::{self, part_dir, State};
 
 /// The columns of profiles.csv read here.
 pub const PROFILE_COLUMNS: [&str; 6] = ["t", "y", "nu", "ux", "theta", "omega"];

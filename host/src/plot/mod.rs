@@ -13,7 +13,9 @@
 //!   (see [`crate::analyse`]) against t, and `summary.txt`: the energy's window means, when the
 //!   plateau is reached, and how many clusters there are when (also printed);
 //! - `stress-late.csv`, `stress-late.svg` and the stress and contact lines of `summary.txt`
-//!   (see [`crate::plot_stress`]).
+//!   (see [`crate::plot::stress`]).
+
+pub mod stress;
 
 use std::path::{Path, PathBuf};
 
@@ -68,7 +70,7 @@ pub fn all(dir: &Path) -> Result<()> {
     let particles = crate::scene::load(&dir.join("scene.toml"))
         .ok()
         .map(|r| r.scene.particles);
-    crate::plot_stress::late(dir, particles, &mut text)?;
+    crate::plot::stress::late(dir, particles, &mut text)?;
     let path = dir.join("summary.txt");
     std::fs::write(&path, &text).with_context(|| format!("cannot write {}", path.display()))?;
     print!("{text}");

@@ -3,7 +3,7 @@
 //!
 //! - energy: e_total per energy row;
 //! - stresses: the bulk means of P_yy and P_xy (slabs more than
-//!   [`WALL_LAYER`](crate::plot_stress::WALL_LAYER) from the walls) per profile interval, and
+//!   [`WALL_LAYER`](crate::plot::stress::WALL_LAYER) from the walls) per profile interval, and
 //!   the profiles P_xx, P_xy, P_yy(y);
 //! - contacts (thesis table 6.1) per energy row: particle pairs and wall pairs in contact, the
 //!   fraction of the particles in contact, the fraction of the particle contacts that are
@@ -20,8 +20,8 @@ use super::read::Run;
 use super::stats::{blocked, blocked_ratio, Blocked};
 use crate::analyse;
 use crate::output::spacetime;
+use crate::plot::stress::WALL_LAYER;
 use crate::plot::{ENERGY_WINDOW, MERGE_SLABS, PLATEAU_TOL};
-use crate::plot_stress::WALL_LAYER;
 
 /// The contact statistics, in this order.
 pub const CONTACTS: [&str; 5] = [

@@ -3,12 +3,12 @@
 //! that run's steady state with error bars; with the thesis's phi, Phi and, with --fit-walls,
 //! the phi, Phi that fit the DEM best.
 
-use crate::coefficients::{CoefficientsArg, RadialArg};
-use crate::ladder::stats::Estimate;
+use crate::cli::coefficients::{CoefficientsArg, RadialArg};
+use crate::commands::ladder::stats::Estimate;
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::{read_columns, write_commented};
-use crate::plot_stress::RHO_P;
+use crate::plot::stress::RHO_P;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use granshear_kernel::dem::Boundary;

@@ -6,11 +6,11 @@
 //! `--existence-map` tabulates the largest eps = (tau/p)^2 with a solution against e for
 //! nu_bar = 0.12 and 0.24; `--bench` times the solver.
 
-use crate::coefficients::CoefficientsArg;
+use crate::cli::coefficients::CoefficientsArg;
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::{read_columns, write_columns, write_commented};
-use crate::plot_stress::RHO_P;
+use crate::plot::stress::RHO_P;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use granshear_kernel::theory::coeffs::{e_eff, CoefficientSet, Coefficients};
@@ -60,7 +60,7 @@ pub struct SteadyArgs {
     #[arg(long, default_value_t = 180.0)]
     pub height: f64,
     /// Points of the output grid from -Delta/2 to Delta/2 (2 to 100000).
-    #[arg(long, default_value_t = 181, value_parser = crate::limits::count::<usize>(2, 100_000, "rows of steady.csv"))]
+    #[arg(long, default_value_t = 181, value_parser = crate::cli::limits::count::<usize>(2, 100_000, "rows of steady.csv"))]
     pub points: usize,
     /// Solver: quadrature (6.20) or shooting on (6.16).
     #[arg(long, value_enum, default_value_t = SolverArg::Quadrature)]
@@ -317,7 +317,7 @@ pub fn run(a: &SteadyArgs) -> Result<()> {
                 t0.elapsed()
             );
             let run = a.fit.as_deref().unwrap_or(Path::new(""));
-            let note = match crate::plot_stress::bulk_stress(run, d.t_from, a.height)? {
+            let note = match crate::plot::stress::bulk_stress(run, d.t_from, a.height)? {
                 Some([pyy, pxy]) => {
                     let (p_dem, tau_dem) = (pyy / RHO_P, pxy / RHO_P);
                     format!(

@@ -1,7 +1,7 @@
 //! Rung 4's files: `rung4-cell.*`.
 
 use super::{base, comments, header, num, pct, pm, table, write_md, Context};
-use crate::ladder::cell::{CellResult, CellRow};
+use crate::commands::ladder::cell::{CellResult, CellRow};
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::write_commented;

@@ -22,8 +22,8 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use toml::Value;
 
+use crate::commands::sweep::manifest::Manifest;
 use crate::output::dir::OutputDir;
-use crate::sweep::manifest::Manifest;
 use measure::Measured;
 
 /// Options of `granshear aggregate`.

@@ -45,7 +45,7 @@ pub struct LadderArgs {
     pub quick: bool,
     /// Independent runs (seeds) per case of rungs 2 and 3, at least 2 for a standard error
     /// (rung 1, whose small boxes cost little, runs 4 times as many; rung 4 is one run).
-    #[arg(long, default_value_t = 4, value_parser = crate::limits::count::<usize>(1, 1000, "DEM runs per point"))]
+    #[arg(long, default_value_t = 4, value_parser = crate::cli::limits::count::<usize>(1, 1000, "DEM runs per point"))]
     pub seeds: usize,
     /// Which rungs to climb, e.g. `--rungs 1,3` [default: 1,2,3,4; with --quick 1,2,3].
     #[arg(long, value_delimiter = ',')]

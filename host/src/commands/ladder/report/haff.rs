@@ -1,7 +1,7 @@
 //! Rung 1's files: `rung1-haff.{csv,md,svg}`.
 
 use super::{base, comments, header, num, pct, pm, table, write_md, Context};
-use crate::ladder::haff::{prefactor, HaffRow};
+use crate::commands::ladder::haff::{prefactor, HaffRow};
 use crate::output::dir::OutputDir;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
 use crate::output::table::write_commented;

@@ -16,7 +16,7 @@ use crate::threads::Pool;
 #[derive(Debug, Args)]
 pub struct BenchArgs {
     /// Steps to time per configuration.
-    #[arg(long, default_value_t = 20_000, value_parser = crate::limits::count::<u64>(0, 1_000_000_000, "steps per configuration"))]
+    #[arg(long, default_value_t = 20_000, value_parser = crate::cli::limits::count::<u64>(0, 1_000_000_000, "steps per configuration"))]
     pub steps: u64,
     /// Neighbour-list skin (sigma units).
     #[arg(long, default_value_t = 0.25)]
@@ -26,7 +26,7 @@ pub struct BenchArgs {
     pub theta: f64,
     /// Box side (sigma units, at most 2000); the disc count is scaled with the area to keep
     /// the thesis's area fraction (5,000 discs at 180).
-    #[arg(long, default_value_t = 180.0, value_parser = crate::limits::real(0.0, 2000.0, "the disc count grows with its square"))]
+    #[arg(long, default_value_t = 180.0, value_parser = crate::cli::limits::real(0.0, 2000.0, "the disc count grows with its square"))]
     pub side: f64,
     /// Only this model.
     #[arg(long, value_enum)]
