@@ -25,7 +25,7 @@ pub enum Command {
     Run(crate::commands::run::RunArgs),
     /// Redraw the plots of a run (also while it is still running) from its files.
     #[command(allow_negative_numbers = true)]
-    Plot(crate::plot::PlotArgs),
+    Plot(crate::commands::plot::PlotArgs),
     /// Measure particle-steps per second on the thesis scene (single thread).
     #[command(allow_negative_numbers = true)]
     Bench(bench::BenchArgs),
@@ -103,7 +103,9 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
                 .map(|_| ())
                 .map_err(run_failure)
         }
-        Some(Command::Plot(args)) => crate::plot::run(&args).map_err(|e| format!("{e:#}")),
+        Some(Command::Plot(args)) => {
+            crate::commands::plot::run(&args).map_err(|e| format!("{e:#}"))
+        }
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Collide(args)) => {
             crate::commands::collide::run(&args).map_err(|e| format!("{e:#}"))

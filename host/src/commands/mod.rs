@@ -5,6 +5,7 @@ pub mod aggregate;
 pub mod bench;
 pub mod collide;
 pub mod ladder;
+pub mod plot;
 pub mod relax;
 pub mod run;
 pub mod stability;

@@ -1,5 +1,5 @@
-//! `granshear plot RUN_DIR`: the plots of a run, made from its files (so they can be redrawn
-//! while a long run is still going, or after it):
+//! The plots of a run, made from its files (drawn by `granshear run` at its end and by
+//! `granshear plot RUN_DIR`, so they can be redrawn while a long run is still going):
 //!
 //! - `energy.svg`: E_total, E_trans, E_rot against t, log scale (thesis fig. 4.3);
 //! - `spacetime-{nu,theta,ux,uy,omega,theta_rot}.svg`: the profiles against (t, y) (figs.
@@ -17,10 +17,9 @@
 
 pub mod stress;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::{Context, Result};
-use clap::Args;
 
 use crate::analyse;
 use crate::output::lines::{plot_svg, Plot, Series, Style};
@@ -45,21 +44,6 @@ pub const OUTPUTS: [&str; 15] = [
     "stress-late.csv",
     "stress-late.svg",
 ];
-
-/// Options of `granshear plot`.
-#[derive(Debug, Args)]
-pub struct PlotArgs {
-    /// A run's results folder (with energy.csv, profiles.csv, dump.lammpstrj).
-    #[arg(value_name = "RUN_DIR")]
-    pub dir: PathBuf,
-}
-
-/// `granshear plot RUN_DIR`.
-pub fn run(args: &PlotArgs) -> Result<()> {
-    all(&args.dir)?;
-    eprintln!("plots written in {}", args.dir.display());
-    Ok(())
-}
 
 /// Every plot of the run in `dir` (existing plots are redrawn).
 pub fn all(dir: &Path) -> Result<()> {

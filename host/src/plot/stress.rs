@@ -147,7 +147,7 @@ pub fn late(dir: &Path, particles: Option<usize>, s: &mut String) -> Result<()> 
     if !path.exists() {
         return Ok(());
     }
-    let c = read_columns(&path, &crate::commands::run::CONTACT_COLUMNS)?;
+    let c = read_columns(&path, &crate::output::columns::CONTACT_COLUMNS)?;
     let rows: Vec<usize> = (0..c.rows()).filter(|&k| c.get("t")[k] >= t0).collect();
     let sum = |f: &str| rows.iter().map(|&k| c.get(f)[k]).sum::<f64>();
     let (pairs, walls, touching, binary, sliding) = (

@@ -10,9 +10,9 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 
-use crate::commands::run::{CONTACT_COLUMNS, ENERGY_COLUMNS};
 use crate::commands::sweep::manifest::Entry;
 use crate::commands::sweep::task::{self, part_dir, State};
+use crate::output::columns::{CONTACT_COLUMNS, ENERGY_COLUMNS};
 use crate::output::table::{read_columns, Columns};
 use crate::scene::{self, Resolved};
 

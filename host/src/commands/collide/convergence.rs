@@ -14,7 +14,7 @@ use anyhow::Result;
 use granshear_kernel::collision::experiment::{CollisionSetup, Impact};
 use granshear_kernel::dem::Integrator;
 
-use crate::commands::collide::{converged_beta, Storage};
+use super::experiment::{converged_beta, Storage};
 use crate::output::dir::OutputDir;
 use crate::output::table::write_columns;
 

@@ -66,26 +66,6 @@ pub const RESULTS: [&str; 7] = [
     "checkpoint.postcard",
 ];
 
-/// The columns of `energy.csv`.
-pub const ENERGY_COLUMNS: [&str; 6] = [
-    "t",
-    "e_trans",
-    "e_rot",
-    "e_total",
-    "wall_lo_ux",
-    "wall_hi_ux",
-];
-
-/// The columns of `contacts.csv`.
-pub const CONTACT_COLUMNS: [&str; 6] = [
-    "t",
-    "pairs",
-    "wall_pairs",
-    "in_contact",
-    "binary",
-    "sliding",
-];
-
 /// The length of `granshear` without arguments: the default scene for 500 time units
 /// (0.6 M steps; about 19 s on a free core of the project's machine, docs/PERFORMANCE.md).
 pub const DEFAULT_LENGTH: f64 = 500.0;

@@ -7,6 +7,7 @@ use std::io::{Seek, SeekFrom};
 
 use super::*;
 use crate::output::checkpoint::{RunMark, Sums};
+use crate::output::columns::{CONTACT_COLUMNS, ENERGY_COLUMNS, PROFILE_COLUMNS, STRESS_COLUMNS};
 
 /// The data files of a run, in the order a [`RunMark`] lists them.
 pub(super) const DATA: [&str; 5] = [
@@ -15,11 +16,6 @@ pub(super) const DATA: [&str; 5] = [
     "stress.csv",
     "contacts.csv",
     "dump.lammpstrj",
-];
-
-const PROFILE_COLUMNS: [&str; 8] = ["t", "y", "nu", "ux", "uy", "theta", "omega", "theta_rot"];
-const STRESS_COLUMNS: [&str; 9] = [
-    "t", "y", "pxx", "pxy", "pyx", "pyy", "pxx_kin", "pxy_kin", "pyy_kin",
 ];
 
 type Csv = csv::Writer<File>;

@@ -1,6 +1,7 @@
 //! Tests of `granshear run`: outputs, resume, refusal to overwrite.
 
 use super::*;
+use crate::output::columns::ENERGY_COLUMNS;
 use crate::output::table::read_columns;
 use clap::Parser;
 
