@@ -113,7 +113,9 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         Some(Command::Steady(args)) => {
             crate::commands::steady::run(&args).map_err(|e| format!("{e:#}"))
         }
-        Some(Command::Stability(args)) => crate::commands::stability::run(args),
+        Some(Command::Stability(args)) => {
+            crate::commands::stability::run(args).map_err(|e| format!("{e:#}"))
+        }
         Some(Command::Relax(args)) => {
             crate::commands::relax::run(&args).map_err(|e| format!("{e:#}"))
         }

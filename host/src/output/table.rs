@@ -36,25 +36,59 @@ pub fn write_commented(
             path.display()
         );
     }
-    let mut file =
-        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-    for c in comments {
-        use std::io::Write;
-        writeln!(file, "# {c}").with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    let mut w = csv::Writer::from_writer(file);
-    w.write_record(headers)
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    let mut w = Rows::create(path, comments, headers)?;
     let mut row = Vec::with_capacity(columns.len());
     for k in 0..n {
         row.clear();
         row.extend(columns.iter().map(|c| format!("{:e}", c[k])));
-        w.write_record(&row)
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        w.row(&row)?;
     }
-    w.flush()
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+    w.finish()
+}
+
+/// A CSV table written row by row, for tables whose fields are not all numbers (an empty
+/// field for "none", a word for a failed cell) or whose rows are made one at a time: the
+/// `# ` comment lines, the header, then [`row`](Self::row) per record and
+/// [`finish`](Self::finish) (which flushes; a table dropped unfinished may lose its tail).
+pub struct Rows {
+    w: csv::Writer<std::fs::File>,
+    path: std::path::PathBuf,
+}
+
+impl Rows {
+    /// Creates the file at `path` with `comments` (one `# ` line each) and the `headers` row.
+    pub fn create(path: &Path, comments: &[String], headers: &[&str]) -> Result<Self> {
+        let mut file = std::fs::File::create(path)
+            .with_context(|| format!("cannot create {}", path.display()))?;
+        for c in comments {
+            use std::io::Write;
+            writeln!(file, "# {c}").with_context(|| format!("cannot write {}", path.display()))?;
+        }
+        let mut rows = Self {
+            w: csv::Writer::from_writer(file),
+            path: path.to_path_buf(),
+        };
+        rows.row(headers)?;
+        Ok(rows)
+    }
+
+    /// Writes one record.
+    pub fn row<I, T>(&mut self, fields: I) -> Result<()>
+    where
+        I: IntoIterator<Item = T>,
+        T: AsRef<[u8]>,
+    {
+        self.w
+            .write_record(fields)
+            .with_context(|| format!("cannot write {}", self.path.display()))
+    }
+
+    /// Flushes the table to its file.
+    pub fn finish(mut self) -> Result<()> {
+        self.w
+            .flush()
+            .with_context(|| format!("cannot write {}", self.path.display()))
+    }
 }
 
 /// Numeric columns read from a CSV file, in the order they were asked for.

@@ -13,15 +13,15 @@ pub(super) fn band_map<F>(
     common: &Common,
     title: &str,
     make: F,
-) -> Result<(), String>
+) -> Result<()>
 where
-    F: Fn(f64) -> Result<(BaseState<f64>, Coefficients<f64>), String> + Sync,
+    F: Fn(f64) -> Result<(BaseState<f64>, Coefficients<f64>)> + Sync,
 {
     let (p0, p1, nx) = par;
     check_grid(par_name, p0, p1, nx)?;
     check_grid("k_y", ky.ky_min, ky.ky_max, ky.ny)?;
     if ky.ky_min < 0.0 {
-        return Err("--ky-min must be >= 0".into());
+        bail!("--ky-min must be >= 0");
     }
     let dir = out_dir(common)?;
     let names = [
@@ -29,7 +29,7 @@ where
         format!("{name}_edges.csv"),
         format!("{name}.svg"),
     ];
-    claim(&dir, &names.iter().map(String::as_str).collect::<Vec<_>>())?;
+    dir.claim(&names.iter().map(String::as_str).collect::<Vec<_>>())?;
     // Validate every column's base state once, before the threads start.
     let cols: Vec<(BaseState<f64>, Coefficients<f64>)> = (0..nx)
         .map(|i| make(centre(p0, p1, nx, i)))
@@ -51,37 +51,31 @@ where
     if failed > 0 {
         eprintln!("warning: {failed} cells failed (eigenvalue error), drawn grey");
     }
-    let path = file(&dir, format!("{name}.csv"))?;
-    let mut w = csv_writer(&path, &common.label())?;
-    csv_row(&mut w, &path, [par_name, "ky", "growth_over_a"])?;
+    let path = dir.file(&format!("{name}.csv"))?;
+    let mut w = table(&path, &common.label(), &[par_name, "ky", "growth_over_a"])?;
     for (idx, v) in vals.iter().enumerate() {
         let (i, j) = (idx % nx, idx / nx);
-        csv_row(
-            &mut w,
-            &path,
-            [
-                format!("{:e}", centre(p0, p1, nx, i)),
-                format!("{:e}", centre(ky.ky_min, ky.ky_max, ky.ny, j)),
-                format!("{v:e}"),
-            ],
-        )?;
+        w.row([
+            format!("{:e}", centre(p0, p1, nx, i)),
+            format!("{:e}", centre(ky.ky_min, ky.ky_max, ky.ny, j)),
+            format!("{v:e}"),
+        ])?;
     }
-    csv_done(w, &path)?;
+    done(w, &path)?;
     // Band edges per column, refined by bisection (kernel), on threads as well.
     let scan = Scan::new(ky.ky_min.max(1e-3), ky.ky_max, (ky.ny as u32).max(2))
-        .map_err(|e| format!("k_y grid: {e}"))?;
+        .map_err(|e| anyhow!("k_y grid: {e}"))?;
     let edges = par_map(nx, n_thr, |i| {
         let (b, c) = &cols[i];
         let bands = unstable_bands(c, 0.0, &scan).ok();
         let peak = most_unstable(c, 0.0, &scan).ok();
         (bands, peak, b.a)
     });
-    let path = file(&dir, format!("{name}_edges.csv"))?;
-    let mut w = csv_writer(&path, &common.label())?;
-    csv_row(
-        &mut w,
+    let path = dir.file(&format!("{name}_edges.csv"))?;
+    let mut w = table(
         &path,
-        [
+        &common.label(),
+        &[
             par_name,
             "bands",
             "band_lo",
@@ -109,22 +103,18 @@ where
         let (pk, pg) = peak.map_or((String::new(), String::new()), |p| {
             (format!("{:e}", p.ky), format!("{:e}", p.growth / a))
         });
-        csv_row(
-            &mut w,
-            &path,
-            [
-                format!("{:e}", centre(p0, p1, nx, i)),
-                nb,
-                lo,
-                hi,
-                open,
-                pk,
-                pg,
-            ],
-        )?;
+        w.row([
+            format!("{:e}", centre(p0, p1, nx, i)),
+            nb,
+            lo,
+            hi,
+            open,
+            pk,
+            pg,
+        ])?;
     }
-    csv_done(w, &path)?;
-    let svg = file(&dir, format!("{name}.svg"))?;
+    done(w, &path)?;
+    let svg = dir.file(&format!("{name}.svg"))?;
     heatmap::write_svg(
         &svg,
         &Heatmap {
@@ -140,13 +130,12 @@ where
             values: &vals,
             colours: ColourMap::Diverging,
         },
-    )
-    .map_err(|e| format!("{e:#}"))?;
+    )?;
     println!("wrote {}", svg.display());
     Ok(())
 }
 
-pub(super) fn band_e(a: &BandEArgs) -> Result<(), String> {
+pub(super) fn band_e(a: &BandEArgs) -> Result<()> {
     let title = format!(
         "largest growth rate / a over (e, k_y), nu0 = {} ({})",
         a.nu0,
@@ -163,7 +152,7 @@ pub(super) fn band_e(a: &BandEArgs) -> Result<(), String> {
     )
 }
 
-pub(super) fn band_nu(a: &BandNuArgs) -> Result<(), String> {
+pub(super) fn band_nu(a: &BandNuArgs) -> Result<()> {
     let title = format!(
         "largest growth rate / a over (nu0, k_y), e = {} ({})",
         a.e,
@@ -180,11 +169,11 @@ pub(super) fn band_nu(a: &BandNuArgs) -> Result<(), String> {
     )
 }
 
-pub(super) fn map(a: &MapArgs) -> Result<(), String> {
+pub(super) fn map(a: &MapArgs) -> Result<()> {
     check_grid("e", a.e_min, a.e_max, a.nx)?;
     check_grid("nu0", a.nu_min, a.nu_max, a.ny)?;
     let dir = out_dir(&a.common)?;
-    claim(&dir, &["map_e_nu.csv", "map_e_nu.svg"])?;
+    dir.claim(&["map_e_nu.csv", "map_e_nu.svg"])?;
     let mut cells = Vec::with_capacity(a.nx * a.ny);
     for j in 0..a.ny {
         for i in 0..a.nx {
@@ -213,29 +202,28 @@ pub(super) fn map(a: &MapArgs) -> Result<(), String> {
         a.ky,
         vals.len()
     );
-    let path = file(&dir, "map_e_nu.csv")?;
-    let mut w = csv_writer(&path, &a.common.label())?;
-    csv_row(&mut w, &path, ["e", "nu0", "ky", "growth_over_a"])?;
+    let path = dir.file("map_e_nu.csv")?;
+    let mut w = table(
+        &path,
+        &a.common.label(),
+        &["e", "nu0", "ky", "growth_over_a"],
+    )?;
     for (idx, v) in vals.iter().enumerate() {
         let (i, j) = (idx % a.nx, idx / a.nx);
-        csv_row(
-            &mut w,
-            &path,
-            [
-                format!("{:e}", centre(a.e_min, a.e_max, a.nx, i)),
-                format!("{:e}", centre(a.nu_min, a.nu_max, a.ny, j)),
-                format!("{:e}", a.ky),
-                format!("{v:e}"),
-            ],
-        )?;
+        w.row([
+            format!("{:e}", centre(a.e_min, a.e_max, a.nx, i)),
+            format!("{:e}", centre(a.nu_min, a.nu_max, a.ny, j)),
+            format!("{:e}", a.ky),
+            format!("{v:e}"),
+        ])?;
     }
-    csv_done(w, &path)?;
+    done(w, &path)?;
     let title = format!(
         "largest growth rate / a over (e, nu0), k_y = {} ({})",
         a.ky,
         a.common.label()
     );
-    let svg = file(&dir, "map_e_nu.svg")?;
+    let svg = dir.file("map_e_nu.svg")?;
     heatmap::write_svg(
         &svg,
         &Heatmap {
@@ -251,8 +239,7 @@ pub(super) fn map(a: &MapArgs) -> Result<(), String> {
             values: &vals,
             colours: ColourMap::Diverging,
         },
-    )
-    .map_err(|e| format!("{e:#}"))?;
+    )?;
     println!("wrote {}", svg.display());
     Ok(())
 }

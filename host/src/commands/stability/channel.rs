@@ -2,24 +2,23 @@
 
 use super::*;
 
-pub(super) fn channel(a: &ChannelArgs) -> Result<(), String> {
+pub(super) fn channel(a: &ChannelArgs) -> Result<()> {
     check_grid("e", a.e_min, a.e_max, a.points)?;
     if !(a.delta > 0.0 && a.delta.is_finite()) {
-        return Err("--delta must be positive".into());
+        bail!("--delta must be positive");
     }
     if a.nu0.is_empty() {
-        return Err("--nu0: give at least one area fraction".into());
+        bail!("--nu0: give at least one area fraction");
     }
     let dir = out_dir(&a.common)?;
-    claim(&dir, &["channel.csv", "channel.svg"])?;
+    dir.claim(&["channel.csv", "channel.svg"])?;
     let scan =
-        Scan::new(1e-3, a.ky_max, a.ky_points).map_err(|e| format!("--ky-max/--ky-points: {e}"))?;
-    let path = file(&dir, "channel.csv")?;
-    let mut w = csv_writer(&path, &a.common.label())?;
-    csv_row(
-        &mut w,
+        Scan::new(1e-3, a.ky_max, a.ky_points).map_err(|e| anyhow!("--ky-max/--ky-points: {e}"))?;
+    let path = dir.file("channel.csv")?;
+    let mut w = table(
         &path,
-        [
+        &a.common.label(),
+        &[
             "nu0",
             "e",
             "delta_c",
@@ -59,19 +58,15 @@ pub(super) fn channel(a: &ChannelArgs) -> Result<(), String> {
                 pts.push((*e, d));
             }
             let um = modes.map_or("error".to_string(), |m| m.unstable.to_string());
-            csv_row(
-                &mut w,
-                &path,
-                [
-                    format!("{nu0}"),
-                    format!("{e:e}"),
-                    dc,
-                    hi,
-                    bounded,
-                    um,
-                    format!("{}", a.delta),
-                ],
-            )?;
+            w.row([
+                format!("{nu0}"),
+                format!("{e:e}"),
+                dc,
+                hi,
+                bounded,
+                um,
+                format!("{}", a.delta),
+            ])?;
         }
         println!(
             "nu0 = {nu0}: {} of {} e values have an unstable k_x = 0 band (finite Delta_c); {} are stable at every height",
@@ -87,14 +82,14 @@ pub(super) fn channel(a: &ChannelArgs) -> Result<(), String> {
         }
         series.push((format!("nu0 = {nu0}"), pts));
     }
-    csv_done(w, &path)?;
+    done(w, &path)?;
     let title = format!(
         "critical channel height (k_x = 0 modes, {} L)",
         a.common.label()
     );
     let hl = format!("Delta = {}", a.delta);
     line_plot(
-        &file(&dir, "channel.svg")?,
+        &dir.file("channel.svg")?,
         &lines::Plot {
             title: &title,
             x_label: "e",

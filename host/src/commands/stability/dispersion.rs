@@ -2,22 +2,18 @@
 
 use super::*;
 
-pub(super) fn dispersion(a: &DispersionArgs) -> Result<(), String> {
+pub(super) fn dispersion(a: &DispersionArgs) -> Result<()> {
     let (b, c) = base(a.nu0, a.e, &a.common)?;
     let dir = out_dir(&a.common)?;
-    claim(
-        &dir,
-        &["dispersion.csv", "dispersion_re.svg", "dispersion_im.svg"],
-    )?;
+    dir.claim(&["dispersion.csv", "dispersion_re.svg", "dispersion_im.svg"])?;
     let scan = Scan::new(a.ky_min, a.ky_max, a.points)
-        .map_err(|e| format!("--ky-min/--ky-max/--points: {e}"))?;
+        .map_err(|e| anyhow!("--ky-min/--ky-max/--points: {e}"))?;
     print_base(&b, &c, &a.common);
-    let path = file(&dir, "dispersion.csv")?;
-    let mut w = csv_writer(&path, &a.common.label())?;
-    csv_row(
-        &mut w,
+    let path = dir.file("dispersion.csv")?;
+    let mut w = table(
         &path,
-        [
+        &a.common.label(),
+        &[
             "kx", "ky", "re1", "im1", "re2", "im2", "re3", "im3", "re4", "im4",
         ],
     )?;
@@ -26,7 +22,7 @@ pub(super) fn dispersion(a: &DispersionArgs) -> Result<(), String> {
     let mut worst = 0.0f64;
     for i in 0..scan.points() {
         let ky = scan.k(i);
-        let s = spectrum(&c, a.kx, ky).map_err(|e| format!("eigenvalues at k_y = {ky}: {e}"))?;
+        let s = spectrum(&c, a.kx, ky).map_err(|e| anyhow!("eigenvalues at k_y = {ky}: {e}"))?;
         worst = worst.max(s.residual);
         let mut row = vec![format!("{:e}", a.kx), format!("{ky:e}")];
         for (m, v) in s.values.iter().enumerate() {
@@ -35,12 +31,12 @@ pub(super) fn dispersion(a: &DispersionArgs) -> Result<(), String> {
             re[m].push((ky, v.re));
             im[m].push((ky, v.im));
         }
-        csv_row(&mut w, &path, &row)?;
+        w.row(&row)?;
     }
-    csv_done(w, &path)?;
+    done(w, &path)?;
     println!("largest characteristic-polynomial residual: {worst:.2e}");
-    let bands = unstable_bands(&c, a.kx, &scan).map_err(|e| format!("band scan: {e}"))?;
-    let peak = most_unstable(&c, a.kx, &scan).map_err(|e| format!("peak search: {e}"))?;
+    let bands = unstable_bands(&c, a.kx, &scan).map_err(|e| anyhow!("band scan: {e}"))?;
+    let peak = most_unstable(&c, a.kx, &scan).map_err(|e| anyhow!("peak search: {e}"))?;
     println!("unstable k_y bands: {}", fmt_bands(&bands));
     println!(
         "largest growth rate {:.6e} (= {:.6e} a) at k_y = {:.6}{}",
@@ -71,13 +67,13 @@ pub(super) fn dispersion(a: &DispersionArgs) -> Result<(), String> {
         log_y: false,
     };
     line_plot(
-        &file(&dir, "dispersion_re.svg")?,
+        &dir.file("dispersion_re.svg")?,
         &plot(&t_re, "Re sigma"),
         &mk(&re),
         Some(("0", 0.0)),
     )?;
     line_plot(
-        &file(&dir, "dispersion_im.svg")?,
+        &dir.file("dispersion_im.svg")?,
         &plot(&t_im, "Im sigma"),
         &mk(&im),
         None,

@@ -2,23 +2,23 @@
 
 use super::*;
 
-pub(super) fn kelvin(a: &KelvinArgs) -> Result<(), String> {
+pub(super) fn kelvin(a: &KelvinArgs) -> Result<()> {
     let (b, c) = base(a.nu0, a.e, &a.common)?;
     check_grid("k_x0", 0.0, a.kx_max, a.nx)?;
     check_grid("k_y0", -a.ky_max, a.ky_max, a.ny)?;
     let mut strains = a.strains.clone();
     if strains.is_empty() || strains.iter().any(|s| !(s.is_finite() && *s >= 0.0)) {
-        return Err("--strains: need non-negative finite strains".into());
+        bail!("--strains: need non-negative finite strains");
     }
     strains.sort_by(f64::total_cmp);
     if !(a.rtol > 0.0 && a.rtol < 1.0) {
-        return Err("--rtol must lie in (0, 1)".into());
+        bail!("--rtol must lie in (0, 1)");
     }
     if b.a <= 0.0 {
-        return Err("no shear (e = 1): strains are undefined".into());
+        bail!("no shear (e = 1): strains are undefined");
     }
     let dir = out_dir(&a.common)?;
-    claim(&dir, &["kelvin.csv"])?;
+    dir.claim(&["kelvin.csv"])?;
     print_base(&b, &c, &a.common);
     let times: Vec<f64> = strains.iter().map(|s| s / b.a).collect();
     let opts = OdeOptions::new(a.rtol, a.rtol * 1e-2);
@@ -73,12 +73,11 @@ pub(super) fn kelvin(a: &KelvinArgs) -> Result<(), String> {
     if failed > 0 {
         eprintln!("warning: {failed} modes failed to integrate, drawn grey");
     }
-    let path = file(&dir, "kelvin.csv")?;
-    let mut w = csv_writer(&path, &a.common.label())?;
-    csv_row(
-        &mut w,
+    let path = dir.file("kelvin.csv")?;
+    let mut w = table(
         &path,
-        [
+        &a.common.label(),
+        &[
             "kx0",
             "ky0",
             "strain",
@@ -119,10 +118,10 @@ pub(super) fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                     String::new(),
                 ],
             };
-            csv_row(&mut w, &path, &row)?;
+            w.row(&row)?;
         }
     }
-    csv_done(w, &path)?;
+    done(w, &path)?;
     for (k, s) in strains.iter().enumerate() {
         let pick = |f: fn(&KelvinSample<f64>) -> f64| -> Vec<f64> {
             cells
@@ -158,7 +157,7 @@ pub(super) fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                 a.e,
                 a.common.label()
             );
-            let svg = file(&dir, format!("kelvin_{what}_strain{s}.svg"))?;
+            let svg = dir.file(&format!("kelvin_{what}_strain{s}.svg"))?;
             heatmap::write_svg(
                 &svg,
                 &Heatmap {
@@ -174,8 +173,7 @@ pub(super) fn kelvin(a: &KelvinArgs) -> Result<(), String> {
                     values: vals,
                     colours: ColourMap::Diverging,
                 },
-            )
-            .map_err(|e| format!("{e:#}"))?;
+            )?;
             println!("wrote {}", svg.display());
         }
     }

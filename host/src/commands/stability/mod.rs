@@ -1,8 +1,8 @@
 //! `granshear stability ...`: linear stability of uniform shear (thesis ch. 7, issue 6).
 //!
 //! Each subcommand evaluates the kernel's [`granshear_kernel::theory::stability`] on a grid,
-//! writes a CSV and an SVG plot into `--out`, and prints a summary. Maps run on threads: the grid
-//! is cut into contiguous chunks, one per thread, and every cell is computed independently, so
+//! writes a CSV and an SVG plot into `--out`, and prints a summary. Maps run on a rayon pool of
+//! `--threads` threads and every cell is computed independently and stored at its index, so
 //! the output is bit-identical for any thread count.
 //!
 //! Growth rates are reported raw (at the given theta0) and divided by the shear rate a: since
@@ -12,6 +12,8 @@ use crate::cli::coefficients::CoefficientsArg;
 use crate::output::dir::OutputDir;
 use crate::output::heatmap::{self, ColourMap, Heatmap};
 use crate::output::lines;
+use crate::output::table::Rows;
+use anyhow::{anyhow, bail, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use granshear_kernel::solve::ode::OdeOptions;
 use granshear_kernel::theory::coeffs::CoefficientSet;
@@ -306,7 +308,7 @@ pub struct ChannelArgs {
 }
 
 /// Runs a stability subcommand.
-pub fn run(args: StabilityArgs) -> Result<(), String> {
+pub fn run(args: StabilityArgs) -> Result<()> {
     match args.command {
         StabilityCommand::Dispersion(a) => dispersion(&a),
         StabilityCommand::BandE(a) => band_e(&a),
@@ -317,9 +319,9 @@ pub fn run(args: StabilityArgs) -> Result<(), String> {
     }
 }
 
-fn base(nu0: f64, e: f64, c: &Common) -> Result<(BaseState<f64>, Coefficients<f64>), String> {
+fn base(nu0: f64, e: f64, c: &Common) -> Result<(BaseState<f64>, Coefficients<f64>)> {
     let b = BaseState::new(nu0, e, c.theta0, c.coefficients.into()).map_err(|err| {
-        format!(
+        anyhow!(
             "uniform state nu0 = {nu0}, e = {e}, theta0 = {}: {err}",
             c.theta0
         )
@@ -327,42 +329,19 @@ fn base(nu0: f64, e: f64, c: &Common) -> Result<(BaseState<f64>, Coefficients<f6
     Ok((b, Coefficients::new(&b, c.variant.kernel())))
 }
 
-fn out_dir(c: &Common) -> Result<OutputDir, String> {
-    OutputDir::create(&c.out, c.force).map_err(|e| format!("{e:#}"))
+fn out_dir(c: &Common) -> Result<OutputDir> {
+    OutputDir::create(&c.out, c.force)
 }
 
-/// Fails before any work if one of `names` already exists in `dir` (unless `--force`).
-fn claim(dir: &OutputDir, names: &[&str]) -> Result<(), String> {
-    dir.claim(names).map_err(|e| format!("{e:#}"))
+/// A table in `path` whose first line is `# granshear stability: <label>` (read_columns skips
+/// it), then `headers`.
+fn table(path: &Path, label: &str, headers: &[&str]) -> Result<Rows> {
+    Rows::create(path, &[format!("granshear stability: {label}")], headers)
 }
 
-/// The path of result file `name` in `dir` (refused if it exists, unless `--force`).
-fn file(dir: &OutputDir, name: impl AsRef<str>) -> Result<PathBuf, String> {
-    dir.file(name.as_ref()).map_err(|e| format!("{e:#}"))
-}
-
-/// A CSV writer whose first line is `# granshear stability: <label>` (read_columns skips it).
-fn csv_writer(path: &Path, label: &str) -> Result<csv::Writer<std::fs::File>, String> {
-    use std::io::Write;
-    let mut f =
-        std::fs::File::create(path).map_err(|e| format!("creating {}: {e}", path.display()))?;
-    writeln!(f, "# granshear stability: {label}")
-        .map_err(|e| format!("writing {}: {e}", path.display()))?;
-    Ok(csv::Writer::from_writer(f))
-}
-
-fn csv_row<I, T>(w: &mut csv::Writer<std::fs::File>, path: &Path, row: I) -> Result<(), String>
-where
-    I: IntoIterator<Item = T>,
-    T: AsRef<[u8]>,
-{
-    w.write_record(row)
-        .map_err(|e| format!("writing {}: {e}", path.display()))
-}
-
-fn csv_done(mut w: csv::Writer<std::fs::File>, path: &Path) -> Result<(), String> {
-    w.flush()
-        .map_err(|e| format!("writing {}: {e}", path.display()))?;
+/// Flushes the table `w` and says where it went.
+fn done(w: Rows, path: &Path) -> Result<()> {
+    w.finish()?;
     println!("wrote {}", path.display());
     Ok(())
 }
@@ -396,11 +375,11 @@ fn centre(lo: f64, hi: f64, n: usize, i: usize) -> f64 {
     lo + (hi - lo) * (i as f64 + 0.5) / n as f64
 }
 
-fn check_grid(name: &str, lo: f64, hi: f64, n: usize) -> Result<(), String> {
+fn check_grid(name: &str, lo: f64, hi: f64, n: usize) -> Result<()> {
     if lo.is_finite() && hi.is_finite() && lo < hi && n >= 1 {
         Ok(())
     } else {
-        Err(format!(
+        Err(anyhow!(
             "{name}: need finite min < max and at least one cell (got {lo}..{hi}, {n})"
         ))
     }
@@ -434,7 +413,7 @@ fn line_plot(
     plot: &lines::Plot<'_>,
     series: &[Series],
     hline: Option<(&str, f64)>,
-) -> Result<(), String> {
+) -> Result<()> {
     let cols: Vec<(Vec<f64>, Vec<f64>)> = series
         .iter()
         .map(|(_, pts)| pts.iter().copied().unzip())
@@ -472,7 +451,7 @@ fn line_plot(
         println!("{}: nothing to plot (no finite points)", path.display());
         return Ok(());
     }
-    lines::plot_svg(path, plot, &all).map_err(|e| format!("{e:#}"))?;
+    lines::plot_svg(path, plot, &all)?;
     println!("wrote {}", path.display());
     Ok(())
 }

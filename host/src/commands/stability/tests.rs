@@ -174,7 +174,10 @@ fn bad_user_input_is_an_error_not_a_panic() {
         threads: 1,
         force: true,
     };
-    assert!(base(0.12, 0.798, &common).unwrap_err().contains("theta0"));
+    assert!(base(0.12, 0.798, &common)
+        .unwrap_err()
+        .to_string()
+        .contains("theta0"));
     assert!(check_grid("e", 1.0, 0.5, 10).is_err());
 }
 
