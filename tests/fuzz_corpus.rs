@@ -18,7 +18,6 @@ use std::path::{Path, PathBuf};
 
 fn dir(sub: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
         .join("fuzz")
         .join(sub)
         .join("contact_law")
@@ -120,7 +119,7 @@ fn known_bugs_are_still_present() {
 
 /// The known limitations as the failing cases they are: `cargo test -- --ignored` shows them.
 #[test]
-#[ignore = "known contact-law limitations, see tests/contact_invariants.rs"]
+#[ignore = "known contact-law limitations, see tests/support/contact_invariants.rs"]
 fn known_bugs_pass_the_strict_checker() {
     let failures: Vec<String> = files("known_bugs")
         .iter()

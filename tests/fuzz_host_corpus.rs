@@ -20,7 +20,7 @@ use granshear_tests::host_invariants::{check_checkpoint_bytes, check_scene_text}
 
 fn dir(target: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../fuzz/corpus")
+        .join("fuzz/corpus")
         .join(target)
 }
 
@@ -29,7 +29,7 @@ const TINY: &str = "[particles]\ncount = 12\n[box]\nwidth = 10.0\nheight = 10.0\
 /// The scene-reader seeds: every shipped scene, and texts each refused for another reason.
 fn scene_seeds() -> Vec<(String, Vec<u8>)> {
     let mut seeds: Vec<(String, Vec<u8>)> = Vec::new();
-    let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
+    let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
     // The scene files themselves (scenes/sweeps/ holds sweep files, not scenes).
     let mut shipped: Vec<_> = fs::read_dir(&scenes)
         .unwrap()
