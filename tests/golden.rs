@@ -57,16 +57,18 @@ fn frictional_ab2_compressed_patch() {
 }
 
 /// The patch's ring, pinned as bits in `golden/scenes.rs`, is what its comment says: within a
-/// few ulp (libms differ by about one) of (10 + 0.95 cos a, 0.95 sin a), a = k pi/3.
+/// few ulp (libms differ by about one) of (10 + 0.95 cos a, 0.95 sin a), a = k pi/3, with cos
+/// and sin from the `libm` crate (the kernel's, the same bits on every platform), not the
+/// platform's.
 #[test]
 fn patch_ring_is_the_hexagon() {
     for (k, &(x, y)) in scenes::PATCH_RING.iter().enumerate() {
         let a = std::f64::consts::FRAC_PI_3 * k as f64;
         let (x, y) = (f64::from_bits(x), f64::from_bits(y));
         assert!(
-            (x - (10.0 + 0.95 * a.cos())).abs() < 1e-14,
+            (x - (10.0 + 0.95 * libm::cos(a))).abs() < 1e-14,
             "disc {k}: x = {x}"
         );
-        assert!((y - 0.95 * a.sin()).abs() < 1e-14, "disc {k}: y = {y}");
+        assert!((y - 0.95 * libm::sin(a)).abs() < 1e-14, "disc {k}: y = {y}");
     }
 }
