@@ -90,6 +90,24 @@ pub(super) struct Place<'a> {
 }
 
 impl Place<'_> {
+    /// The value of `v` (or `default` if absent), which must be finite and > 0.
+    pub(super) fn positive(&self, key: &str, v: &S<f64>, default: f64) -> Result<f64> {
+        let x = val(v).unwrap_or(default);
+        if !(x.is_finite() && x > 0.0) {
+            bail!(self.err(key, v, &default.to_string(), "must be a finite number > 0"));
+        }
+        Ok(x)
+    }
+
+    /// The value of `v` (or `default` if absent), which must be finite and >= 0.
+    pub(super) fn non_negative(&self, key: &str, v: &S<f64>, default: f64) -> Result<f64> {
+        let x = val(v).unwrap_or(default);
+        if !(x.is_finite() && x >= 0.0) {
+            bail!(self.err(key, v, &default.to_string(), "must be a finite number >= 0"));
+        }
+        Ok(x)
+    }
+
     pub(super) fn line(&self, span: Range<usize>) -> usize {
         1 + self.text[..span.start.min(self.text.len())]
             .bytes()

@@ -12,6 +12,11 @@
 //!
 //! The format (every key, its default and range) is documented in the README, section "Scene
 //! files".
+//!
+//! The files: `schema` (the tables as written), `resolve` (one function per table, in the
+//! order above), `validation` (the checks across tables), `resolved` (the checked scene: its
+//! memory, its meaning, written back as TOML), `errors` (a key's place, kernel errors told as
+//! keys), `diff` (which keys differ between two scenes).
 
 use std::ops::Range;
 use std::path::Path;
@@ -151,6 +156,7 @@ mod resolved;
 mod schema;
 #[cfg(test)]
 mod tests;
+mod validation;
 
 pub use diff::differences;
 pub use errors::init_error;
