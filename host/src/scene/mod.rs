@@ -26,8 +26,8 @@ use granshear_kernel::collision::normal::{eta_n_for, EndOfContact, NormalContact
 use granshear_kernel::dem::error::{InitError, SetupError};
 use granshear_kernel::dem::params::ParamError;
 use granshear_kernel::dem::{
-    Boundary, Capacity, CapacityError, ContactParams, Frictional, Integrator, Model, NormalForce,
-    Scene, Sim, Smooth, WallParams,
+    Boundary, Capacity, CapacityError, ContactLaw, ContactParams, Frictional, HertzMindlin,
+    HertzParams, Integrator, Model, NormalForce, Scene, Sim, Smooth, WallParams,
 };
 use serde::Serialize;
 use toml::Spanned;
@@ -84,6 +84,17 @@ pub struct Outputs {
     pub dump_interval: f64,
 }
 
+/// The contact law of a scene (`[contact] law`): the kernel's law types, chosen per run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Law {
+    /// The thesis's linear spring-dashpot (`"linear"`, the default): [`Resolved::scene`]'s
+    /// contact parameters.
+    Linear,
+    /// Hertz-Mindlin (`"hertz"`, `granshear_kernel::dem::contact::hertz`) with these
+    /// parameters.
+    Hertz(HertzParams<f64>),
+}
+
 /// A checked scene: the kernel's [`Scene`] plus everything a run needs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Resolved {
@@ -91,8 +102,11 @@ pub struct Resolved {
     pub name: String,
     /// The model.
     pub model: ModelKind,
-    /// The kernel scene.
+    /// The kernel scene, with the linear law's parameters (the thesis's, unused, when `law`
+    /// is Hertz-Mindlin).
     pub scene: Scene<f64>,
+    /// The contact law (`[contact] law`).
+    pub law: Law,
     /// Seed of the kernel's generator.
     pub seed: u64,
     /// Initial temperature theta = <|c|^2>.

@@ -38,19 +38,32 @@ impl Resolved {
         Ok(size)
     }
 
+    /// The kernel scene with the Hertz-Mindlin law, if that is the scene's law.
+    pub fn hertz_scene(&self) -> Option<Scene<f64, HertzMindlin<f64>>> {
+        match self.law {
+            Law::Linear => None,
+            Law::Hertz(h) => Some(self.scene.with_law(h)),
+        }
+    }
+
     pub(super) fn check_with_kernel(&self) -> Result<(), SetupError> {
-        fn try_new<M: Model>(r: &Resolved) -> Result<(), SetupError> {
+        fn try_new<M: Model, L: ContactLaw<f64>>(
+            r: &Resolved,
+            scene: &Scene<f64, L>,
+        ) -> Result<(), SetupError> {
             // Sim::new checks the scene against the capacity; the buffers it needs are sized
             // from the capacity, so this allocates what a run would.
-            r.scene.validate()?;
+            scene.validate()?;
             let size = r.capacity.try_storage::<M>()?;
             let mut reals = vec![0.0f64; size.reals];
             let mut idx = vec![0u32; size.indices];
-            Sim::<f64, M>::new(&r.scene, &r.capacity, &mut reals, &mut idx).map(|_| ())
+            Sim::<f64, M, L>::new(scene, &r.capacity, &mut reals, &mut idx).map(|_| ())
         }
-        match self.model {
-            ModelKind::Frictional => try_new::<Frictional>(self),
-            ModelKind::Smooth => try_new::<Smooth>(self),
+        match (self.model, self.hertz_scene()) {
+            (ModelKind::Frictional, None) => try_new::<Frictional, _>(self, &self.scene),
+            (ModelKind::Smooth, None) => try_new::<Smooth, _>(self, &self.scene),
+            (ModelKind::Frictional, Some(h)) => try_new::<Frictional, _>(self, &h),
+            (ModelKind::Smooth, Some(h)) => try_new::<Smooth, _>(self, &h),
         }
     }
 
@@ -112,14 +125,21 @@ impl Resolved {
         Ok(())
     }
 
-    /// Restitution and contact time of a particle pair (reduced mass m/2).
+    /// Restitution and contact time of a particle pair (reduced mass m/2), for the linear law.
     pub fn pair_contact(&self) -> Option<NormalContact<f64>> {
+        if self.law != Law::Linear {
+            return None;
+        }
         let c = &self.scene.contact;
         NormalContact::new(c.k_n, c.eta_n, 0.5 * self.scene.mass).ok()
     }
 
-    /// Restitution and contact time against a wall disc (reduced mass ~m: the wall is heavy).
+    /// Restitution and contact time against a wall disc (reduced mass ~m: the wall is heavy),
+    /// for the linear law.
     pub fn wall_contact(&self) -> Option<NormalContact<f64>> {
+        if self.law != Law::Linear {
+            return None;
+        }
         let c = &self.scene.contact;
         match self.scene.boundary {
             Boundary::Walls(w) => {
@@ -190,18 +210,31 @@ impl Resolved {
         }
         line(String::new());
         line("[contact]".into());
-        line(format!("k_n = {:?}", c.k_n));
-        line(format!("eta_n = {:?}", c.eta_n));
-        line(format!("k_t = {:?}", c.k_t));
-        line(format!("eta_t = {:?}", c.eta_t));
-        line(format!("mu = {:?}", c.mu));
-        line(format!(
-            "normal_force = {:?}",
-            match c.normal_force {
-                NormalForce::Repulsive => "repulsive",
-                _ => "linear",
+        match self.law {
+            Law::Linear => {
+                line(format!("k_n = {:?}", c.k_n));
+                line(format!("eta_n = {:?}", c.eta_n));
+                line(format!("k_t = {:?}", c.k_t));
+                line(format!("eta_t = {:?}", c.eta_t));
+                line(format!("mu = {:?}", c.mu));
+                line(format!(
+                    "normal_force = {:?}",
+                    match c.normal_force {
+                        NormalForce::Repulsive => "repulsive",
+                        _ => "linear",
+                    }
+                ));
             }
-        ));
+            Law::Hertz(h) => {
+                line("law = \"hertz\"".into());
+                line(format!("k_n = {:?}", h.k_n));
+                line(format!("eta_n = {:?}", h.eta_n));
+                line(format!("k_t = {:?}", h.k_t));
+                line(format!("eta_t = {:?}", h.eta_t));
+                line(format!("mu = {:?}", h.mu));
+                line(format!("impact_speed = {:?}", h.impact_speed));
+            }
+        }
         line(String::new());
         line("[time]".into());
         line(format!("dt = {:?}", s.dt));
@@ -237,6 +270,13 @@ impl Resolved {
                 p.t_c
             ));
             line(format!("dt_over_tc = {:?}", s.dt / p.t_c));
+        }
+        if let Some(h) = self.hertz_scene() {
+            let t_c = h.contact_time();
+            line(format!(
+                "t_c = {t_c:?}  # undamped Hertz contact time of a particle pair at impact_speed"
+            ));
+            line(format!("dt_over_tc = {:?}", s.dt / t_c));
         }
         if let Some(w) = self.wall_contact() {
             line(format!(

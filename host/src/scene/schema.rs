@@ -64,6 +64,7 @@ pub(super) struct BoundaryFile {
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct ContactFile {
+    pub(super) law: S<String>,
     pub(super) k_n: S<f64>,
     pub(super) eta_n: S<f64>,
     pub(super) e: S<f64>,
@@ -71,6 +72,7 @@ pub(super) struct ContactFile {
     pub(super) eta_t: S<f64>,
     pub(super) mu: S<f64>,
     pub(super) normal_force: S<String>,
+    pub(super) impact_speed: S<f64>,
 }
 
 #[derive(Debug, Default, Deserialize)]

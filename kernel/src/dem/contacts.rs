@@ -8,6 +8,7 @@
 //! other contact belongs to a many-body cluster. The thesis reports, in the steady cluster, about
 //! 1.0% of the particles in contact and 97.6% binary contacts (SPEC 3).
 
+use super::contact::ContactLaw;
 use super::model::Model;
 use super::sim::Sim;
 use super::storage::CapacityError;
@@ -32,7 +33,7 @@ pub struct ContactStats {
 /// entry per disc (particles and wall discs, [`Scene::discs`](super::Scene::discs)); shorter is a
 /// [`CapacityError::Storage`].
 pub fn contact_stats<R: Real, M: Model>(
-    sim: &Sim<'_, R, M>,
+    sim: &Sim<'_, R, M, impl ContactLaw<R>>,
     coordination: &mut [u32],
 ) -> Result<ContactStats, CapacityError> {
     let n = sim.scene().discs();

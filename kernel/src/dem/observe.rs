@@ -11,6 +11,7 @@
 //! pooled (each disc-sample weighs the same), so theta includes the slab's velocity fluctuations
 //! within the interval. This is LAMMPS's `ave/chunk norm all`.
 
+use super::contact::ContactLaw;
 use super::model::Model;
 use super::sim::Sim;
 use crate::Real;
@@ -32,7 +33,7 @@ impl<R: Real> Energies<R> {
 }
 
 /// The kinetic energies of `sim`'s free discs (thesis fig. 4.3's E).
-pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> Energies<R> {
+pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M, impl ContactLaw<R>>) -> Energies<R> {
     let p = sim.particles();
     let s = sim.scene();
     let v2 = p
@@ -47,7 +48,7 @@ pub fn energies<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> Energies<R> {
 }
 
 /// Total momentum (p_x, p_y) of the free discs.
-pub fn momentum<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> (R, R) {
+pub fn momentum<R: Real, M: Model>(sim: &Sim<'_, R, M, impl ContactLaw<R>>) -> (R, R) {
     let p = sim.particles();
     let m = sim.scene().mass;
     let [px, py] = p
@@ -148,7 +149,7 @@ impl<'a, R: Real> ProfileSums<'a, R> {
     }
 
     /// Adds a snapshot of `sim`. Discs outside [-Delta/2, Delta/2) are not counted.
-    pub fn accumulate<M: Model>(&mut self, sim: &Sim<'_, R, M>) {
+    pub fn accumulate<M: Model>(&mut self, sim: &Sim<'_, R, M, impl ContactLaw<R>>) {
         let bins = self.bins();
         if bins == 0 {
             return;
@@ -226,7 +227,7 @@ pub(crate) fn slab_slices<R: Real, const K: usize>(
 
 /// FNV-1a over every disc's identity and the bits of its position, velocity and spin (in
 /// storage order), the walls and the clock: the golden hash. Equal hashes mean bit-identical states.
-pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M>) -> u64 {
+pub fn state_hash<R: Real, M: Model>(sim: &Sim<'_, R, M, impl ContactLaw<R>>) -> u64 {
     let mut h = 0xcbf2_9ce4_8422_2325u64;
     let mut eat = |x: u64| {
         for byte in x.to_le_bytes() {

@@ -24,6 +24,7 @@
 //! it to compare (docs/theory.md).
 
 use super::boundary::Boundary;
+use super::contact::ContactLaw;
 use super::model::Model;
 use super::observe::{slab_of, slab_slices};
 use super::sim::Sim;
@@ -143,7 +144,7 @@ impl<'a, R: Real> StressSums<'a, R> {
 
     /// Adds a snapshot of `sim`: its discs (those outside [-Delta/2, Delta/2) are not counted)
     /// and its contacts.
-    pub fn accumulate<M: Model>(&mut self, sim: &Sim<'_, R, M>) {
+    pub fn accumulate<M: Model>(&mut self, sim: &Sim<'_, R, M, impl ContactLaw<R>>) {
         let bins = self.bins();
         if bins == 0 {
             return;

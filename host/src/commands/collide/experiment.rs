@@ -4,7 +4,7 @@
 use anyhow::Result;
 use granshear_kernel::collision::converged::{converged_collision, SlidingRule};
 use granshear_kernel::collision::experiment::{collide, CollisionSetup, Impact, Outcome};
-use granshear_kernel::dem::Frictional;
+use granshear_kernel::dem::{ContactLaw, Frictional};
 
 /// beta of the setup's contact law at `cot`, converged in dt: the kernel's
 /// [`converged_collision`] with t_c/`steps` Runge-Kutta steps (16384: within 2e-5 of the
@@ -39,7 +39,7 @@ impl Storage {
 
     pub(super) fn collide(
         &mut self,
-        s: &CollisionSetup<f64>,
+        s: &CollisionSetup<f64, impl ContactLaw<f64>>,
         i: &Impact<f64>,
     ) -> Result<Outcome<f64>> {
         collide::<f64, Frictional>(s, i, &mut self.reals, &mut self.indices)

@@ -12,6 +12,9 @@
 //! tabulates the errors in e and beta against dt for both integrators, with the cost per
 //! collision (`convergence.csv`, [`crate::commands::collide::convergence`]).
 //!
+//! A scene file with `[contact] law = "hertz"` runs the Hertz-Mindlin law's collisions instead
+//! ([`hertz`]: e and the contact time against the impact speed, and the sliding branch).
+//!
 //! The contact law comes from flags or from a scene file (`--scene`, read by the same reader
 //! as `granshear run`: its `[contact]` table, and the disc's mass and inertia from
 //! `[particles]`, the integrator from the top level). Missing values take the thesis's; k_t and
@@ -19,6 +22,7 @@
 
 mod convergence;
 mod experiment;
+mod hertz;
 mod summary;
 
 use std::path::PathBuf;
@@ -80,6 +84,10 @@ pub struct CollideArgs {
     /// at speed 1, which moves beta by ~0.02 (docs/restitution.md); at 0.01 it does not matter.
     #[arg(long, default_value_t = 0.01)]
     pub speed: f64,
+    /// With a Hertz-Mindlin scene (`[contact] law = "hertz"`): the largest impact speed of the
+    /// sweep, log-spaced from --speed in --points speeds.
+    #[arg(long, default_value_t = 10.0)]
+    pub speed_max: f64,
     /// Smallest cot(gamma) (grazing).
     #[arg(long, default_value_t = 0.01)]
     pub cot_min: f64,
@@ -201,6 +209,11 @@ fn setup(a: &CollideArgs) -> Result<CollisionSetup<f64>> {
 
 /// Runs `granshear collide`.
 pub fn run(a: &CollideArgs) -> Result<()> {
+    if let Some(path) = &a.scene {
+        if let Some(scene) = crate::scene::load(path)?.hertz_scene() {
+            return hertz::run(a, &scene);
+        }
+    }
     let setup = setup(a)?;
     let normal = setup
         .normal_theory()
@@ -405,6 +418,7 @@ mod tests {
             integrator: IntegratorArg::Ab2,
             steps_per_contact: 100.0,
             speed: 0.01,
+            speed_max: 10.0,
             cot_min: 0.1,
             cot_max: 10.0,
             points: 5,

@@ -22,14 +22,17 @@ enum Stop {
     Signal(i32),
 }
 
-/// The run loop for model `M`: from a fresh start or from a checkpoint, to the end step.
-pub(super) fn simulate<M: Model>(
+/// The run loop for model `M` and the kernel scene `s` of `r` (its contact law `L`): from a
+/// fresh start or from a checkpoint, to the end step. Checkpoints are written for the linear
+/// law only (their format holds its scene).
+pub(super) fn simulate<M: Model, L: ContactLaw<f64>>(
     r: &Resolved,
+    s: &Scene<f64, L>,
     dir: &OutputDir,
     opts: &Options,
     start: Start,
 ) -> Result<Summary> {
-    let s = &r.scene;
+    let checkpoints = r.hertz_scene().is_none();
     let slabs = r.outputs.slabs;
     let mut profile_buffer = vec![0.0f64; ProfileSums::<f64>::buffer_len(slabs)];
     let mut stress_buffer = vec![0.0f64; StressSums::<f64>::buffer_len(slabs)];
@@ -44,7 +47,7 @@ pub(super) fn simulate<M: Model>(
             let (mut reals, mut indices) = (vec![0.0f64; size.reals], vec![0u32; size.indices]);
             let mut rec = Recorder::create(r, dir, &mut profile_buffer, &mut stress_buffer)?;
             let clock = {
-                let mut sim = Sim::<f64, M>::new(s, &r.capacity, &mut reals, &mut indices)
+                let mut sim = Sim::<f64, M, L>::new(s, &r.capacity, &mut reals, &mut indices)
                     .map_err(|e| anyhow!("scene {}: {e}", r.name))?;
                 sim.randomize(&mut Rng::new(r.seed), r.temperature)
                     .map_err(|e| scene::init_error(&r.name, e))?;
@@ -52,7 +55,9 @@ pub(super) fn simulate<M: Model>(
                 *sim.clock()
             };
             let end = r.length.steps(s.dt);
-            save::<M>(r, &ck_path, clock, &reals, &indices, rec.mark(end)?)?;
+            if checkpoints {
+                save::<M>(r, &ck_path, clock, &reals, &indices, rec.mark(end)?)?;
+            }
             (reals, indices, clock, rec, end)
         }
     };
@@ -84,7 +89,7 @@ pub(super) fn simulate<M: Model>(
     let mut last_checkpoint = Instant::now();
     loop {
         let stop = {
-            let mut sim = Sim::<f64, M>::resume(s, &r.capacity, &mut reals, &mut indices, clock)
+            let mut sim = Sim::<f64, M, L>::resume(s, &r.capacity, &mut reals, &mut indices, clock)
                 .map_err(|e| anyhow!("checkpoint of scene {}: {e}", r.name))?;
             let stop = loop {
                 if sim.clock().steps >= end {
@@ -123,7 +128,9 @@ pub(super) fn simulate<M: Model>(
             clock = *sim.clock();
             stop
         };
-        save::<M>(r, &ck_path, clock, &reals, &indices, rec.mark(end)?)?;
+        if checkpoints {
+            save::<M>(r, &ck_path, clock, &reals, &indices, rec.mark(end)?)?;
+        }
         last_checkpoint = Instant::now();
         match stop {
             Stop::Due => {}

@@ -36,7 +36,9 @@ use granshear_kernel::dem::contacts::contact_stats;
 use granshear_kernel::dem::error::StepError;
 use granshear_kernel::dem::observe::{energies, ProfileSums};
 use granshear_kernel::dem::stress::StressSums;
-use granshear_kernel::dem::{Boundary, CapacityError, Frictional, Model, Parallel, Sim, Smooth};
+use granshear_kernel::dem::{
+    Boundary, CapacityError, ContactLaw, Frictional, Model, Parallel, Scene, Sim, Smooth,
+};
 use granshear_kernel::rng::Rng;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -290,9 +292,16 @@ pub fn execute_with(r: &Resolved, out: &Path, opts: &Options) -> Result<Summary>
         }
     })?;
     write_scene(&dir, r)?;
-    let summary = match r.model {
-        ModelKind::Frictional => drive::simulate::<Frictional>(r, &dir, opts, None)?,
-        ModelKind::Smooth => drive::simulate::<Smooth>(r, &dir, opts, None)?,
+    // A Hertz-Mindlin run writes no checkpoints: their format holds the linear law's scene.
+    let summary = match (r.model, r.hertz_scene()) {
+        (ModelKind::Frictional, None) => {
+            drive::simulate::<Frictional, _>(r, &r.scene, &dir, opts, None)?
+        }
+        (ModelKind::Smooth, None) => drive::simulate::<Smooth, _>(r, &r.scene, &dir, opts, None)?,
+        (ModelKind::Frictional, Some(h)) => {
+            drive::simulate::<Frictional, _>(r, &h, &dir, opts, None)?
+        }
+        (ModelKind::Smooth, Some(h)) => drive::simulate::<Smooth, _>(r, &h, &dir, opts, None)?,
     };
     finish(out, opts, summary)
 }

@@ -127,7 +127,10 @@ impl<'b> Recorder<'b> {
     }
 
     /// The rows of the initial state (t = 0).
-    pub(super) fn first_rows<M: Model>(&mut self, sim: &Sim<'_, f64, M>) -> Result<()> {
+    pub(super) fn first_rows<M: Model>(
+        &mut self,
+        sim: &Sim<'_, f64, M, impl ContactLaw<f64>>,
+    ) -> Result<()> {
         row(&mut self.energy, "energy.csv", &energy_row(sim))?;
         self.energy.flush()?;
         contacts_row(&mut self.contacts, sim, &mut self.coordination)?;
@@ -140,7 +143,7 @@ impl<'b> Recorder<'b> {
     /// energy row was written.
     pub(super) fn after_step<M: Model>(
         &mut self,
-        sim: &Sim<'_, f64, M>,
+        sim: &Sim<'_, f64, M, impl ContactLaw<f64>>,
         step: u64,
         end: u64,
     ) -> Result<Option<f64>> {

@@ -115,8 +115,8 @@ pub(super) fn resume(from: &Path, args: &RunArgs, opts: &Options) -> Result<Summ
     );
     let start = Some((ck, end));
     let summary = match r.model {
-        ModelKind::Frictional => drive::simulate::<Frictional>(&r, &dir, opts, start)?,
-        ModelKind::Smooth => drive::simulate::<Smooth>(&r, &dir, opts, start)?,
+        ModelKind::Frictional => drive::simulate::<Frictional, _>(&r, &r.scene, &dir, opts, start)?,
+        ModelKind::Smooth => drive::simulate::<Smooth, _>(&r, &r.scene, &dir, opts, start)?,
     };
     finish(&out, opts, summary)
 }

@@ -13,7 +13,7 @@ pub(super) fn row(w: &mut csv::Writer<std::fs::File>, name: &str, values: &[f64]
 }
 
 /// The energy row of the current state.
-pub(super) fn energy_row<M: Model>(sim: &Sim<'_, f64, M>) -> [f64; 6] {
+pub(super) fn energy_row<M: Model>(sim: &Sim<'_, f64, M, impl ContactLaw<f64>>) -> [f64; 6] {
     let e = energies(sim);
     let c = sim.clock();
     let (lo, hi) = match sim.scene().boundary {
@@ -26,7 +26,7 @@ pub(super) fn energy_row<M: Model>(sim: &Sim<'_, f64, M>) -> [f64; 6] {
 /// Writes the contact statistics of the current state (counts; `in_contact` of the particles).
 pub(super) fn contacts_row<M: Model>(
     w: &mut csv::Writer<std::fs::File>,
-    sim: &Sim<'_, f64, M>,
+    sim: &Sim<'_, f64, M, impl ContactLaw<f64>>,
     coordination: &mut [u32],
 ) -> Result<()> {
     let c = contact_stats(sim, coordination).map_err(|e| anyhow!("contact statistics: {e}"))?;
@@ -38,7 +38,7 @@ pub(super) fn contacts_row<M: Model>(
 }
 
 /// The dump frame of the current state: free discs by identity, then the wall discs.
-pub(super) fn frame<M: Model>(sim: &Sim<'_, f64, M>) -> Frame {
+pub(super) fn frame<M: Model>(sim: &Sim<'_, f64, M, impl ContactLaw<f64>>) -> Frame {
     let s = sim.scene();
     let p = sim.particles();
     let c = sim.clock();
@@ -68,7 +68,7 @@ pub(super) fn frame<M: Model>(sim: &Sim<'_, f64, M>) -> Frame {
         width: s.width,
         height: s.height,
         periodic_y: matches!(s.boundary, Boundary::LeesEdwards { .. }),
-        diameter: s.contact.diameter,
+        diameter: s.diameter(),
         discs,
     }
 }

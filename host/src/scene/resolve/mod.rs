@@ -43,7 +43,7 @@ impl SceneFile {
         let width = at.positive("box.width", &self.box_.width, thesis.width)?;
         let height = at.positive("box.height", &self.box_.height, thesis.height)?;
         let boundary = boundary::resolve(&self.boundary, &at)?;
-        let contact = contact::resolve(&self.contact, &at, p.mass, p.diameter)?;
+        let (contact, law) = contact::resolve(&self.contact, &at, p.mass, p.diameter)?;
         let mut scene = Scene {
             contact,
             mass: p.mass,
@@ -56,7 +56,11 @@ impl SceneFile {
             dt: 1.0,
             skin: thesis.skin,
         };
-        let length = time::resolve(&self.time, &at, &mut scene)?;
+        let t_c = match law {
+            Law::Linear => scene.contact_time(),
+            Law::Hertz(h) => scene.with_law::<HertzMindlin<f64>>(h).contact_time(),
+        };
+        let length = time::resolve(&self.time, &at, &mut scene, t_c)?;
         let outputs = time::outputs(&self.output, &at, scene.dt)?;
         validation::placeable(&self.particles, &at, &scene)?;
         let capacity = capacity::resolve(&self.capacity, &at, &scene)?;
@@ -64,6 +68,7 @@ impl SceneFile {
             name,
             model,
             scene,
+            law,
             seed,
             temperature: p.temperature,
             length,

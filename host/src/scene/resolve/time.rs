@@ -2,10 +2,14 @@
 
 use super::*;
 
-/// `[time]`: dt (given, or a fraction of the contact time t_c; at most t_c / 10) into
-/// `scene.dt`, and the run's length.
-pub(super) fn resolve(t: &TimeFile, at: &Place<'_>, scene: &mut Scene<f64>) -> Result<Length> {
-    let t_c = scene.contact_time();
+/// `[time]`: dt (given, or a fraction of the contact law's contact time `t_c`; at most t_c /
+/// 10) into `scene.dt`, and the run's length.
+pub(super) fn resolve(
+    t: &TimeFile,
+    at: &Place<'_>,
+    scene: &mut Scene<f64>,
+    t_c: f64,
+) -> Result<Length> {
     scene.dt = match (&t.dt, &t.dt_over_tc) {
         (Some(_), Some(_)) => bail!(at.err(
             "time.dt_over_tc",
