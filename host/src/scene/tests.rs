@@ -18,6 +18,7 @@ fn the_shipped_scenes_resolve() {
         "thesis-smooth",
         "thesis-dense",
         "thesis-lees-edwards",
+        "hertz-shear",
     ] {
         let path = Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../scenes")
@@ -49,6 +50,37 @@ fn round_trip_through_the_resolved_writer() {
         let b = resolve(&written).unwrap_or_else(|e| panic!("{e:#}\n{written}"));
         assert_eq!(a, b, "{written}");
         assert_eq!(b.to_toml(), written);
+    }
+}
+
+#[test]
+fn a_hertz_scene_takes_its_defaults_its_contact_time_and_round_trips() {
+    let r = resolve("[contact]\nlaw = \"hertz\"\nk_n = 1e5\n[time]\ndt_over_tc = 0.01\n").unwrap();
+    let h = r.hertz_scene().unwrap();
+    let p = h.contact;
+    // LAMMPS's defaults for the tangential spring and dashpot.
+    assert_eq!(
+        (p.k_n, p.k_t, p.eta_t),
+        (1e5, 1e5 * 2.0 / 7.0, p.eta_n / 2.0)
+    );
+    // dt from the Hertz contact time at the impact speed, not the linear law's.
+    assert!((h.dt / h.contact_time() - 0.01).abs() < 1e-12);
+    assert_eq!(r.pair_contact(), None);
+    let written = r.to_toml();
+    let back = resolve(&written).unwrap_or_else(|e| panic!("{e:#}\n{written}"));
+    assert_eq!(r, back, "{written}");
+    for (bad, key) in [
+        ("[contact]\nlaw = \"hooke\"\n", "contact.law"),
+        ("[contact]\nlaw = \"hertz\"\ne = 0.9\n", "contact.e"),
+        (
+            "[contact]\nlaw = \"hertz\"\nnormal_force = \"linear\"\n",
+            "contact.normal_force",
+        ),
+        ("[contact]\nlaw = \"hertz\"\nk_t = 0.0\n", "contact.k_t"),
+        ("[contact]\nimpact_speed = 2.0\n", "contact.impact_speed"),
+    ] {
+        let e = err(bad);
+        assert!(e.contains(key), "{bad}: {e}");
     }
 }
 

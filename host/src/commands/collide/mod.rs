@@ -478,6 +478,35 @@ mod tests {
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
+    #[test]
+    fn a_hertz_scene_runs_the_hertz_collisions() {
+        let dir = std::env::temp_dir().join(format!("granshear-hertz-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let scene = dir.join("scene.toml");
+        std::fs::write(&scene, "[contact]\nlaw = \"hertz\"\neta_n = 0.0\n").unwrap();
+        let mut a = args(&dir.join("out"));
+        a.scene = Some(scene);
+        (a.speed, a.speed_max, a.points) = (0.5, 2.0, 3);
+        run(&a).unwrap();
+        let text = std::fs::read_to_string(dir.join("out/hertz.csv")).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(
+            lines.next(),
+            Some("speed,e,duration,t_c_hertz,beta_grazing,beta_walton,turn")
+        );
+        // Undamped: e = 1 and the contact time Hertz's, to the accuracy of t_c/100 (second
+        // order: ~1e-4, tests/contact_hertz.rs).
+        for line in lines {
+            let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            assert!(
+                (v[1] - 1.0).abs() < 1e-3 && (v[2] / v[3] - 1.0).abs() < 1e-3,
+                "{line}"
+            );
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
     fn run_collide_ok(a: &CollideArgs) {
         run(a).unwrap();
         assert!(a.out.join("collide.csv").exists());

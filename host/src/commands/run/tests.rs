@@ -151,6 +151,35 @@ fn one_two_and_three_threads_write_identical_results() {
 }
 
 #[test]
+fn an_elastic_hertz_gas_keeps_its_energy_and_writes_no_checkpoint() {
+    // Smooth discs, no dashpot, no shear. At the rows with no contact the kinetic energy is
+    // E(0) up to the collisions' integration error: |e - 1| <= 4.5e-5 per collision at t_c/50
+    // (second order from 1.1e-5 at t_c/100, tests/contact_hertz.rs), on ~2 collisions per disc
+    // in 3 time units at this area fraction (0.17), each moving E by at most 2 |e - 1| of a
+    // pair's share 2/N: ~2e-4 in all; 1e-3 allows for the fastest pairs.
+    let text = TINY.replace("seed = 3", "seed = 3\nmodel = \"smooth\"")
+        + "[boundary]\nkind = \"lees-edwards\"\nspeed = 0.0\n[contact]\nlaw = \"hertz\"\neta_n = 0.0\n";
+    let r = scene::from_text("tiny.toml", &text, "tiny").unwrap();
+    assert!(r.hertz_scene().is_some());
+    let out = tmp("hertz");
+    execute(&r, &out, false, 1, false).unwrap();
+    let e = read_columns(&out.join("energy.csv"), &["e_total"]).unwrap();
+    let pairs = read_columns(&out.join("contacts.csv"), &["pairs"]).unwrap();
+    let (e, pairs) = (&e.data[0], &pairs.data[0]);
+    let free: Vec<f64> = e
+        .iter()
+        .zip(pairs)
+        .filter(|(_, &p)| p == 0.0)
+        .map(|(x, _)| (x / e[0] - 1.0).abs())
+        .collect();
+    assert!(free.len() >= 3, "{} rows without contacts", free.len());
+    let worst = free.iter().fold(0.0f64, |m, &x| m.max(x));
+    assert!(worst < 1e-3, "worst relative change {worst}");
+    assert!(!out.join("checkpoint.postcard").exists());
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+#[test]
 fn a_tiny_scene_end_to_end() {
     let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
     let out = tmp("e2e");
