@@ -18,7 +18,9 @@
 //! ```
 //!
 //! exactly LAMMPS's `polyhertz` factor a applied to its `hooke/history` force, with the normal
-//! force clamped at zero and the shear history rescaled on sliding as LAMMPS does. In 2D the
+//! force clamped at zero and the shear history rescaled on sliding as LAMMPS does (the sliding
+//! force is set to +-mu F_n directly, equal in exact arithmetic to LAMMPS's F_t mu F_n / |F_t|,
+//! whose ratio underflows for a tiny limit). In 2D the
 //! history is one number (the stretch along t), so LAMMPS's projection of the 3D shear vector
 //! onto the tangent plane is implicit.
 //!
@@ -50,8 +52,8 @@
 //!     = 2.9432751843 (5 m* / (4 K))^{2/5} v^{-1/5}
 //! ```
 //!
-//! (the integral is (2/5) B(2/5, 1/2) = 1.4716375922), the disc form of the classical
-//! 2.94 (m*^2/(R* E*^2 v))^{1/5} with K = (4/3) E* sqrt(R*) up to the constant's rounding.
+//! (the integral is (2/5) B(2/5, 1/2) = 1.4716375922); with k_n = (4/3) E* it is the classical
+//! 3D 2.87 (m*^2/(R* E*^2 v))^{1/5}, the same ODE as for spheres.
 //! Damped, scaling delta by delta_max and t by delta_max / v turns the dashpot's coefficient into
 //! eta_n sqrt(R*) delta_max^{3/2} / (m* v) ~ v^{1/5}: this dashpot's restitution decreases
 //! slowly with the impact speed (only a dashpot ~ delta^{1/4}, Tsuji's, gives an e independent
@@ -93,8 +95,8 @@ pub struct HertzParams<R> {
 }
 
 impl<R: Real> HertzParams<R> {
-    /// A reference set in the kernel's units: k_n = 5e4 (t_c = 0.0421 at v = 1, about the
-    /// thesis law's 0.0406), eta_n = 30, LAMMPS's k_t = 2 k_n / 7 and eta_t = eta_n / 2,
+    /// A reference set in the kernel's units: k_n = 5e4 (undamped t_c = 0.04246 at v = 1,
+    /// about the thesis law's 0.0406), eta_n = 30 (e = 0.949 head-on at v = 1), LAMMPS's k_t = 2 k_n / 7 and eta_t = eta_n / 2,
     /// mu = 0.2, sigma = 1, impact speed 1 (the wall speed).
     pub fn reference() -> Self {
         let k_n = R::from_f64(5.0e4);
