@@ -213,6 +213,7 @@ pub fn run(a: &WalledArgs) -> Result<()> {
     }
     let scene = crate::scene::load(&a.run.join("scene.toml"))
         .with_context(|| format!("reading the scene of {}", a.run.display()))?;
+    scene.require_linear("granshear walled")?;
     let Boundary::Walls(_) = scene.scene.boundary else {
         bail!(
             "{}: the run has no walls (Lees-Edwards): nothing to predict",

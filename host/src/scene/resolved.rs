@@ -38,6 +38,18 @@ impl Resolved {
         Ok(size)
     }
 
+    /// `Err` naming `what` if the scene's contact law is not the linear one (whose restitution
+    /// the kinetic theory takes).
+    pub fn require_linear(&self, what: &str) -> anyhow::Result<()> {
+        if self.law != Law::Linear {
+            anyhow::bail!(
+                "{}: {what} needs the linear contact law (its restitution is the kinetic theory's e); this scene has law = \"hertz\", whose e depends on the impact speed",
+                self.name
+            );
+        }
+        Ok(())
+    }
+
     /// The kernel scene with the Hertz-Mindlin law, if that is the scene's law.
     pub fn hertz_scene(&self) -> Option<Scene<f64, HertzMindlin<f64>>> {
         match self.law {

@@ -90,6 +90,7 @@ pub fn measure(args: &LadderArgs, dir: &OutputDir) -> Result<CellResult> {
     };
     let r = scene::load(&run_dir.join("scene.toml"))
         .with_context(|| format!("rung 4: the run folder {}", run_dir.display()))?;
+    r.require_linear("rung 4")?;
     let c = r.scene.contact;
     let e_bare = NormalContact::new(c.k_n, c.eta_n, r.scene.mass / 2.0)
         .map_err(|err| anyhow::anyhow!("rung 4: the run's contact law: {err}"))?
