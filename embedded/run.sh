@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds the firmware (f32 through libm, then through micromath), runs each build on QEMU's
-# mps2-an386 (an emulated Cortex-M4F) and fails unless every hash it prints equals the desktop's
-# pinned one in src/scene.rs (which tests/qemu_scene.rs asserts natively) and the f32
-# contact-law values stay within their tolerance of the f64 ones. See docs/embedded.md.
+# Builds the firmware (f64 and f32; then with the kernel's `micromath` feature, which adds the
+# F32Fast checks), runs each build on QEMU's mps2-an386 (an emulated Cortex-M4F) and fails unless
+# every hash it prints equals the desktop's pinned one in src/scene.rs (which
+# tests/qemu_scene.rs asserts natively) and the single-precision contact-law values stay within
+# their tolerance of the f64 ones. See docs/embedded.md.
 #
 # Usage: embedded/run.sh [TIMEOUT_SECONDS per QEMU run, default 300]
 set -euo pipefail
@@ -29,7 +30,7 @@ for build in libm micromath; do
   cargo build --release --locked "${features[@]}"
   elf=target/thumbv7em-none-eabihf/release/granshear-embedded
   log="$log_dir/$build.log"
-  echo "--- QEMU mps2-an386, f32 math $build (timeout ${limit}s)"
+  echo "--- QEMU mps2-an386, $build build (timeout ${limit}s)"
   start=$(date +%s%N)
   set +e
   timeout "$limit" qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic \
@@ -41,11 +42,15 @@ for build in libm micromath; do
   printf -- '--- %s build: QEMU exit %d after %d.%03d s\n' "$build" "$rc" $((ms / 1000)) $((ms % 1000))
   [ "$rc" -eq 124 ] && fail "QEMU did not finish within ${limit}s"
   [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && fail "the firmware exited with $rc (a mismatch, a failed run or a panic)"
-  # Seven checks per build: 2 DEM cases x {f64, f32}, the contact law in f64 and f32, and the
-  # f32 contact law's deviation from f64.
+  # The checks: 2 DEM cases and the contact law, each in f64 and f32, and the f32 contact law's
+  # deviation from f64; the micromath build adds the same three in F32Fast (whose f32 lines
+  # must still match the libm pins: the feature only adds a type).
+  want_hash=6 want_dev=1
+  [ "$build" = micromath ] && want_hash=9 want_dev=2
   n_hash=$(grep -c '^HASH .* MATCH$' "$log" || true)
-  [ "$n_hash" -eq 6 ] || fail "expected 6 HASH lines ending in MATCH, got $n_hash"
-  grep -q '^DEVIATION .* WITHIN$' "$log" || fail "the f32 contact-law deviation is not WITHIN its tolerance"
+  [ "$n_hash" -eq "$want_hash" ] || fail "expected $want_hash HASH lines ending in MATCH, got $n_hash"
+  n_dev=$(grep -c '^DEVIATION .* WITHIN$' "$log" || true)
+  [ "$n_dev" -eq "$want_dev" ] || fail "expected $want_dev contact-law deviations WITHIN their tolerance, got $n_dev"
   grep -q 'MISMATCH\|EXCEEDED\|FAILED\|panicked' "$log" && fail "the output reports a mismatch or a failure"
   # Independently of the firmware's own comparison: each printed hash equals its pinned value
   # and is one of the constants in src/scene.rs.

@@ -4,8 +4,9 @@
 //! the same hashes, so the kernel is bit-identical on x86-64 and on a Cortex-M4F (f64 in
 //! software floating point there, f32 on its FPU).
 //!
-//! Built with `--features micromath` (which switches the kernel's f32 math to micromath for
-//! this test binary), the f32 runs are checked against the micromath column instead.
+//! Built with `--features micromath` (which adds the kernel's `F32Fast`, f32 through micromath),
+//! the same scenes also run in `F32Fast` and are checked against the micromath column; the f32
+//! runs are checked against the libm column in both builds, since the feature only adds a type.
 
 #[allow(dead_code)]
 #[path = "../embedded/src/scene.rs"]
@@ -25,63 +26,65 @@ fn hash_of<R: granshear_kernel::Real>(case: Case, what: &str) -> u64 {
     out.hash
 }
 
-#[test]
-fn f64_hashes_are_pinned() {
+/// Asserts that every case run in `R` gives the hash of column `column` of [`scene::PINNED`]
+/// (as [`pinned`] returns it: 0 f64, 1 f32, 2 F32Fast).
+fn assert_pinned<R: granshear_kernel::Real>(column: usize, what: &str) {
     for case in Case::ALL {
+        let (a, b, c) = pinned(case);
         assert_eq!(
-            hash_of::<f64>(case, "f64"),
-            pinned(case).0,
-            "{}",
+            hash_of::<R>(case, what),
+            [a, b, c][column],
+            "{} {what}",
             case.name()
         );
     }
 }
 
-#[cfg(not(feature = "micromath"))]
+#[test]
+fn f64_hashes_are_pinned() {
+    assert_pinned::<f64>(0, "f64");
+}
+
 #[test]
 fn f32_hashes_are_pinned() {
-    for case in Case::ALL {
-        assert_eq!(
-            hash_of::<f32>(case, "f32 libm"),
-            pinned(case).1,
-            "{}",
-            case.name()
-        );
-    }
+    assert_pinned::<f32>(1, "f32 libm");
 }
 
 #[cfg(feature = "micromath")]
 #[test]
 fn f32_micromath_hashes_are_pinned() {
-    for case in Case::ALL {
-        assert_eq!(
-            hash_of::<f32>(case, "f32 micromath"),
-            pinned(case).2,
-            "{}",
-            case.name()
-        );
-    }
+    assert_pinned::<granshear_kernel::F32Fast>(2, "f32 micromath");
 }
 
-#[test]
-fn contact_law_hashes_are_pinned_and_f32_is_close_to_f64() {
-    let (f64_pin, f32_pin, f32_micromath_pin) = scene::PINNED_LAW;
-    let (f32_pin, tolerance, math) = if cfg!(feature = "micromath") {
-        (f32_micromath_pin, scene::LAW_TOLERANCE.1, "micromath")
-    } else {
-        (f32_pin, scene::LAW_TOLERANCE.0, "libm")
-    };
+/// Checks the contact-law hashes of f64 and of `R` against their pins, and `R`'s values within
+/// `tolerance` of f64's.
+fn check_law<R: granshear_kernel::Real>(pin: u64, tolerance: f64, math: &str) {
     let wide = scene::contact_law::<f64>();
-    let narrow = scene::contact_law::<f32>();
+    let narrow = scene::contact_law::<R>();
     let dev = scene::deviation(&narrow.values, &wide.values);
     println!(
         "contact-law f64: {:#018x}, f32 {math}: {:#018x}, deviation {dev:e}",
         wide.hash, narrow.hash
     );
-    assert_eq!(wide.hash, f64_pin, "contact-law f64");
-    assert_eq!(narrow.hash, f32_pin, "contact-law f32 {math}");
+    assert_eq!(wide.hash, scene::PINNED_LAW.0, "contact-law f64");
+    assert_eq!(narrow.hash, pin, "contact-law f32 {math}");
     assert!(
         dev <= tolerance,
         "contact-law f32 {math} deviates from f64 by {dev:e} > {tolerance:e}"
+    );
+}
+
+#[test]
+fn contact_law_hashes_are_pinned_and_f32_is_close_to_f64() {
+    check_law::<f32>(scene::PINNED_LAW.1, scene::LAW_TOLERANCE.0, "libm");
+}
+
+#[cfg(feature = "micromath")]
+#[test]
+fn contact_law_micromath_hashes_are_pinned_and_close_to_f64() {
+    check_law::<granshear_kernel::F32Fast>(
+        scene::PINNED_LAW.2,
+        scene::LAW_TOLERANCE.1,
+        "micromath",
     );
 }

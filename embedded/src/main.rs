@@ -1,8 +1,10 @@
 //! granshear's kernel on a Cortex-M4F (QEMU's mps2-an386): runs the scenes of `scene.rs` in
 //! f64 (software floating point on this core) and f32 (the FPU), prints each state hash next to
 //! the desktop's pinned one with `MATCH` or `MISMATCH` over semihosting, and exits QEMU with
-//! success only if all match. Built with the feature `micromath`, the f32 runs use the kernel's
-//! micromath math and are compared with the desktop's micromath hashes.
+//! success only if all match. Built with the feature `micromath` (the kernel's, which adds the
+//! scalar type `F32Fast`, f32 through micromath), it also runs every check in `F32Fast` against
+//! the desktop's micromath hashes; the f32 (libm) checks are the same in both builds, since the
+//! feature only adds a type.
 //!
 //! No heap: the simulation's buffers are stack arrays (see `scene.rs`).
 
@@ -18,13 +20,6 @@ use panic_semihosting as _;
 mod scene;
 
 use scene::{Case, STEPS};
-
-/// The math the f32 runs use in this build.
-const F32_MATH: &str = if cfg!(feature = "micromath") {
-    "micromath"
-} else {
-    "libm"
-};
 
 /// Runs `case` in `R`, prints one line, and returns whether the hash is the pinned one.
 fn check<R: Real>(case: Case, real: &str, math: &str, pinned: u64) -> bool {
@@ -58,39 +53,24 @@ fn check<R: Real>(case: Case, real: &str, math: &str, pinned: u64) -> bool {
     }
 }
 
-/// Prints and checks the contact-law values: both hashes against the desktop's, and the f32
-/// values against this run's f64 ones within the tolerance of this build's f32 math.
-fn check_law() -> bool {
-    let (f64_pin, f32_pin, f32_micromath_pin) = scene::PINNED_LAW;
-    let (f32_pin, tolerance) = if cfg!(feature = "micromath") {
-        (f32_micromath_pin, scene::LAW_TOLERANCE.1)
-    } else {
-        (f32_pin, scene::LAW_TOLERANCE.0)
-    };
-    let wide = scene::contact_law::<f64>();
-    let narrow = scene::contact_law::<f32>();
-    let mut ok = true;
-    for (real, math, hash, pin) in [
-        ("f64", "libm", wide.hash, f64_pin),
-        ("f32", F32_MATH, narrow.hash, f32_pin),
-    ] {
-        let m = hash == pin;
-        ok &= m;
-        hprintln!(
-            "HASH case=contact-law real={} math={} values={} hash={:#018x} pinned={:#018x} {}",
-            real,
-            math,
-            scene::LAW_VALUES,
-            hash,
-            pin,
-            if m { "MATCH" } else { "MISMATCH" }
-        );
-    }
+/// Prints and checks the contact-law values in `R`: the hash against the desktop's `pin`, and
+/// the values against `wide` (this run's f64 ones) within `tolerance`.
+fn check_law<R: Real>(
+    wide: &scene::LawOutcome,
+    real: &str,
+    math: &str,
+    pin: u64,
+    tolerance: f64,
+) -> bool {
+    let narrow = scene::contact_law::<R>();
+    let ok = narrow.hash == pin;
+    print_law(real, math, narrow.hash, pin);
     let dev = scene::deviation(&narrow.values, &wide.values);
     let within = dev <= tolerance;
     hprintln!(
-        "DEVIATION case=contact-law f32 math={} vs f64: {:e} (tolerance {:e}) {}",
-        F32_MATH,
+        "DEVIATION case=contact-law {} math={} vs f64: {:e} (tolerance {:e}) {}",
+        real,
+        math,
         dev,
         tolerance,
         if within { "WITHIN" } else { "EXCEEDED" }
@@ -98,29 +78,56 @@ fn check_law() -> bool {
     ok && within
 }
 
+/// Prints one contact-law hash line.
+fn print_law(real: &str, math: &str, hash: u64, pin: u64) {
+    hprintln!(
+        "HASH case=contact-law real={} math={} values={} hash={:#018x} pinned={:#018x} {}",
+        real,
+        math,
+        scene::LAW_VALUES,
+        hash,
+        pin,
+        if hash == pin { "MATCH" } else { "MISMATCH" }
+    );
+}
+
+/// The `F32Fast` checks of the micromath build: each DEM case and the contact law.
+#[cfg(feature = "micromath")]
+fn check_fast(wide: &scene::LawOutcome) -> bool {
+    use granshear_kernel::F32Fast;
+    let mut all = true;
+    for case in Case::ALL {
+        all &= check::<F32Fast>(case, "F32Fast", "micromath", scene::pinned(case).2);
+    }
+    let (_, _, pin) = scene::PINNED_LAW;
+    all & check_law::<F32Fast>(wide, "F32Fast", "micromath", pin, scene::LAW_TOLERANCE.1)
+}
+
 #[entry]
 fn main() -> ! {
     hprintln!(
-        "granshear-embedded: {} discs, {} steps per run, f32 math {}, stack buffers {} reals + {} u32",
+        "granshear-embedded: {} discs, {} steps per run, F32Fast (micromath) {}, stack buffers {} reals + {} u32",
         scene::PARTICLES,
         STEPS,
-        F32_MATH,
+        if cfg!(feature = "micromath") { "checked" } else { "not built" },
         scene::REALS,
         scene::INDICES
     );
     let mut all = true;
     for case in Case::ALL {
-        let (f64_pin, f32_pin, f32_micromath_pin) = scene::pinned(case);
-        let f32_pin = if cfg!(feature = "micromath") {
-            f32_micromath_pin
-        } else {
-            f32_pin
-        };
-        // f64 never goes through micromath: its hash must be the same in both builds.
+        let (f64_pin, f32_pin, _) = scene::pinned(case);
         all &= check::<f64>(case, "f64", "libm", f64_pin);
-        all &= check::<f32>(case, "f32", F32_MATH, f32_pin);
+        all &= check::<f32>(case, "f32", "libm", f32_pin);
     }
-    all &= check_law();
+    let (f64_pin, f32_pin, _) = scene::PINNED_LAW;
+    let wide = scene::contact_law::<f64>();
+    print_law("f64", "libm", wide.hash, f64_pin);
+    all &= wide.hash == f64_pin;
+    all &= check_law::<f32>(&wide, "f32", "libm", f32_pin, scene::LAW_TOLERANCE.0);
+    #[cfg(feature = "micromath")]
+    {
+        all &= check_fast(&wide);
+    }
     if all {
         hprintln!("RESULT all hashes MATCH the desktop's");
         debug::exit(debug::EXIT_SUCCESS);

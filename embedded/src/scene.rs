@@ -58,13 +58,13 @@ impl Case {
     }
 }
 
-/// The desktop's hashes after [`STEPS`] steps: `(case, f64, f32 through libm, f32 through
-/// micromath)`. Replace one only with the desktop's printed value (`cargo test -p
-/// granshear-tests --test qemu_scene -- --nocapture`, and `--features micromath` for the last
-/// column) after a deliberate change to the physics or the summation order.
+/// The desktop's hashes after [`STEPS`] steps: `(case, f64, f32 (libm), F32Fast (f32 through
+/// micromath, the kernel's feature `micromath`))`. Replace one only with the desktop's printed
+/// value (`cargo test -p granshear-tests --test qemu_scene --features micromath -- --nocapture`)
+/// after a deliberate change to the physics or the summation order.
 ///
-/// The micromath column equals the libm one: the DEM step needs only arithmetic, sqrt (libm in
-/// both builds) and floor (exact in micromath at these magnitudes), and the initial state is
+/// The micromath column equals the libm one: the DEM step needs only arithmetic, sqrt (libm's in
+/// `F32Fast` too) and floor (exact in micromath at these magnitudes), and the initial state is
 /// drawn in f64, so micromath changes nothing here; the contact-law check below is where it
 /// shows.
 pub const PINNED: [(Case, u64, u64, u64); 2] = [
@@ -82,7 +82,7 @@ pub const PINNED: [(Case, u64, u64, u64); 2] = [
     ),
 ];
 
-/// The pinned hashes of `case`: (f64, f32, f32 with micromath).
+/// The pinned hashes of `case`: (f64, f32, F32Fast).
 pub fn pinned(case: Case) -> (u64, u64, u64) {
     let mut out = (0, 0, 0);
     for &(c, a, b, m) in &PINNED {
@@ -159,8 +159,7 @@ pub const LAW_PER_POINT: usize = 6;
 /// All values of the contact-law check.
 pub const LAW_VALUES: usize = LAW_POINTS * LAW_PER_POINT;
 
-/// The desktop's hashes of the contact-law check: (f64, f32 through libm, f32 through
-/// micromath).
+/// The desktop's hashes of the contact-law check: (f64, f32 (libm), F32Fast (micromath)).
 pub const PINNED_LAW: (u64, u64, u64) = (
     0x0fb9_c6fb_de10_7577,
     0x8365_7eb0_833a_bca2,
@@ -168,7 +167,7 @@ pub const PINNED_LAW: (u64, u64, u64) = (
 );
 
 /// The largest deviation of the f32 contact-law values from the f64 ones that the check
-/// accepts, relative to max(|f64 value|, 1e-3), through libm and through micromath. Measured
+/// accepts, relative to max(|f64 value|, 1e-3), for f32 (libm) and F32Fast (micromath). Measured
 /// (docs/embedded.md): 1.1e-6 through libm (f32 round-off), 8.8e-3 through micromath (its exp
 /// and atan2 approximations; the worst value is the force-zero restitution at eta_n = 66).
 pub const LAW_TOLERANCE: (f64, f64) = (1e-5, 2e-2);

@@ -57,4 +57,6 @@ pub mod scalar;
 pub mod solve;
 pub mod theory;
 
+#[cfg(feature = "micromath")]
+pub use scalar::F32Fast;
 pub use scalar::Real;

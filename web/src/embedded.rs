@@ -3,7 +3,7 @@
 //! contact-law values through exp, sin, cos and atan2, checked against the desktop's pinned
 //! hashes in that file, as the firmware checks them.
 
-#[allow(dead_code)] // the micromath column and the f32 tolerance are for the other builds
+#[allow(dead_code)] // the F32Fast column and the tolerances: for the firmware and the tests
 #[path = "../../embedded/src/scene.rs"]
 mod scene;
 
