@@ -1,20 +1,19 @@
 //! Dispersion scans, channel heights and shearing (Kelvin) modes (thesis sec. 7.3-7.4).
 
+use granshear_kernel::solve::complex::{mat_mul, Cx, Mat4};
+use granshear_kernel::solve::expm::expm;
+use granshear_kernel::solve::magnus::magnus4_step;
 use granshear_kernel::solve::ode::OdeOptions;
 use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::stability::channel::{channel_modes, critical_height};
 use granshear_kernel::theory::stability::dispersion::{
     growth, most_unstable, unstable_bands, Scan, ScanError,
 };
-use granshear_kernel::theory::stability::expm::expm;
 use granshear_kernel::theory::stability::kelvin::{
     real_form, shearing_mode, shearing_mode_magnus, shearing_mode_real, KelvinError, KelvinSample,
     RealGenerator,
 };
-use granshear_kernel::theory::stability::magnus::magnus4_step;
-use granshear_kernel::theory::stability::{
-    complex::mat_mul, BaseState, Coefficients, Cx, Mat4, Variant,
-};
+use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
 
 fn coeffs(nu0: f64, e: f64, theta0: f64, v: Variant) -> Coefficients<f64> {
     Coefficients::new(

@@ -6,11 +6,12 @@
 //! fluxes (so the chain rule through p(nu), mu(nu), ... is never written by hand here), and the
 //! central difference in eps is compared with L X_hat column by column.
 
+use granshear_kernel::solve::complex::{Cx, Mat4};
+use granshear_kernel::solve::eigen::char_poly;
 use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::coeffs::Coefficients as Jr;
 use granshear_kernel::theory::stability::dispersion::spectrum;
-use granshear_kernel::theory::stability::eigen::char_poly;
-use granshear_kernel::theory::stability::{BaseState, Coefficients, Cx, Mat4, Variant};
+use granshear_kernel::theory::stability::{BaseState, Coefficients, Variant};
 use granshear_kernel::Real;
 
 const NU0: f64 = 0.12;

@@ -13,10 +13,10 @@ use crate::output::dir::OutputDir;
 use crate::output::heatmap::{self, ColourMap, Heatmap};
 use crate::output::lines;
 use clap::{Args, Subcommand, ValueEnum};
+use granshear_kernel::solve::complex::{rmat_mul, RMat4};
 use granshear_kernel::solve::ode::OdeOptions;
 use granshear_kernel::theory::coeffs::CoefficientSet;
 use granshear_kernel::theory::stability::channel::{channel_modes, critical_height};
-use granshear_kernel::theory::stability::complex::{rmat_mul, RMat4};
 use granshear_kernel::theory::stability::dispersion::{
     growth, most_unstable, spectrum, unstable_bands, Bands, Scan,
 };

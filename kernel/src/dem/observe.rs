@@ -117,16 +117,21 @@ impl<'a, R: Real> ProfileSums<'a, R> {
         })
     }
 
-    /// Zeroes the sums.
-    pub fn clear(&mut self) {
-        for a in [
+    /// The six slices in field order (as [`from_buffer`](Self::from_buffer) carves them).
+    pub fn parts(&mut self) -> [&mut [R]; 6] {
+        [
             &mut *self.count,
             &mut *self.vx,
             &mut *self.vy,
             &mut *self.v2,
             &mut *self.spin,
             &mut *self.spin2,
-        ] {
+        ]
+    }
+
+    /// Zeroes the sums.
+    pub fn clear(&mut self) {
+        for a in self.parts() {
             a.fill(R::ZERO);
         }
         self.snapshots = 0;
@@ -153,23 +158,17 @@ impl<'a, R: Real> ProfileSums<'a, R> {
         if bins == 0 {
             return;
         }
-        let p = sim.particles();
-        let height = sim.scene().height;
-        let scale = R::from_u32(bins as u32) / height;
-        let y0 = -height * R::HALF;
-        for (i, (&[_, y], &[vx, vy])) in p.pos.iter().zip(p.vel).enumerate() {
-            let Some(k) = slab_of((y - y0) * scale, bins) else {
-                continue;
-            };
+        let spin = sim.particles().spin;
+        discs_by_slab(sim, bins, |k, i, [vx, vy]| {
             self.count[k] += R::ONE;
             self.vx[k] += vx;
             self.vy[k] += vy;
             self.v2[k] += vx * vx + vy * vy;
-            if let Some(&w) = p.spin.get(i) {
+            if let Some(&w) = spin.get(i) {
                 self.spin[k] += w;
                 self.spin2[k] += w * w;
             }
-        }
+        });
         self.snapshots += 1;
     }
 
@@ -207,9 +206,32 @@ impl<'a, R: Real> ProfileSums<'a, R> {
 }
 
 /// The slab of a position `u` in slab units (slab k spans [k, k + 1)), if inside 0..bins.
-pub(crate) fn slab_of<R: Real>(u: R, bins: usize) -> Option<usize> {
+fn slab_of<R: Real>(u: R, bins: usize) -> Option<usize> {
     let k = u.floor().to_f64();
     (k >= 0.0 && k < bins as f64).then_some(k as usize)
+}
+
+/// `(scale, y0)` of `bins` slabs over [-Delta/2, Delta/2): height y is at `(y - y0) scale` in
+/// slab units.
+pub(crate) fn slab_units<R: Real, M: Model>(sim: &Sim<'_, R, M>, bins: usize) -> (R, R) {
+    let height = sim.scene().height;
+    (R::from_u32(bins as u32) / height, -height * R::HALF)
+}
+
+/// Calls `add(k, i, velocity)` for every disc i of `sim` inside the `bins` slabs, k its slab
+/// (the disc loop the profile and the stress share).
+pub(crate) fn discs_by_slab<R: Real, M: Model>(
+    sim: &Sim<'_, R, M>,
+    bins: usize,
+    mut add: impl FnMut(usize, usize, [R; 2]),
+) {
+    let (scale, y0) = slab_units(sim, bins);
+    let p = sim.particles();
+    for (i, (&[_, y], &v)) in p.pos.iter().zip(p.vel).enumerate() {
+        if let Some(k) = slab_of((y - y0) * scale, bins) {
+            add(k, i, v);
+        }
+    }
 }
 
 /// `K` zeroed slices of `bins` reals each from the front of `buffer` (the per-slab sums of a

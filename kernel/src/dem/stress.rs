@@ -25,7 +25,7 @@
 
 use super::boundary::Boundary;
 use super::model::Model;
-use super::observe::{slab_of, slab_slices};
+use super::observe::{discs_by_slab, slab_slices, slab_units};
 use super::sim::Sim;
 use crate::Real;
 
@@ -99,7 +99,8 @@ impl<'a, R: Real> StressSums<'a, R> {
         })
     }
 
-    fn slices(&mut self) -> [&mut [R]; 10] {
+    /// The ten slices in field order (as [`from_buffer`](Self::from_buffer) carves them).
+    pub fn parts(&mut self) -> [&mut [R]; 10] {
         [
             &mut *self.count,
             &mut *self.vx,
@@ -116,7 +117,7 @@ impl<'a, R: Real> StressSums<'a, R> {
 
     /// Zeroes the sums.
     pub fn clear(&mut self) {
-        for a in self.slices() {
+        for a in self.parts() {
             a.fill(R::ZERO);
         }
         self.snapshots = 0;
@@ -148,21 +149,15 @@ impl<'a, R: Real> StressSums<'a, R> {
         if bins == 0 {
             return;
         }
-        let p = sim.particles();
-        let height = sim.scene().height;
-        let scale = R::from_u32(bins as u32) / height;
-        let y0 = -height * R::HALF;
-        for (&[_, y], &[vx, vy]) in p.pos.iter().zip(p.vel) {
-            let Some(k) = slab_of((y - y0) * scale, bins) else {
-                continue;
-            };
+        discs_by_slab(sim, bins, |k, _, [vx, vy]| {
             self.count[k] += R::ONE;
             self.vx[k] += vx;
             self.vy[k] += vy;
             self.vxx[k] += vx * vx;
             self.vxy[k] += vx * vy;
             self.vyy[k] += vy * vy;
-        }
+        });
+        let (scale, y0) = slab_units(sim, bins);
         let periodic = matches!(sim.scene().boundary, Boundary::LeesEdwards { .. });
         let (cxx, cxy, cyx, cyy) = (
             &mut *self.cxx,
@@ -170,7 +165,7 @@ impl<'a, R: Real> StressSums<'a, R> {
             &mut *self.cyx,
             &mut *self.cyy,
         );
-        let pos = p.pos;
+        let pos = sim.particles().pos;
         sim.for_each_contact(|c| {
             let [rx, ry] = c.branch;
             let (fx, fy) = (c.force.fx, c.force.fy);

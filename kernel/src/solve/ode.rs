@@ -280,14 +280,7 @@ impl<R: Real, const N: usize> Dopri5<R, N> {
                 return Err(OdeError::MaxSteps { t: self.t });
             }
             steps += 1;
-            let mut h = self.h.abs();
-            if self.opts.h_max > R::ZERO {
-                h = h.min(self.opts.h_max);
-            }
-            let last = h >= remaining;
-            if last {
-                h = remaining;
-            }
+            let (h, last) = trial_step(self.h.abs(), self.opts.h_max, remaining);
             let hs = h * dir;
             let t = self.t;
             let y = &self.y;
@@ -316,30 +309,15 @@ impl<R: Real, const N: usize> Dopri5<R, N> {
             } else {
                 R::MAX
             };
-            // Classic controller: h_new = h * clamp(0.9 err^(-1/5), 0.2, 5).
-            let fac = if err > R::ZERO && err.is_finite() {
-                (R::from_f64(0.9) * err.powf(R::from_f64(-0.2)))
-                    .max(R::from_f64(0.2))
-                    .min(R::from_f64(5.0))
-            } else if err == R::ZERO {
-                R::from_f64(5.0)
-            } else {
-                R::from_f64(0.2)
-            };
+            self.h = next_step(self.h.abs(), h, err, last);
             if err <= R::ONE {
                 self.t = t_new;
                 self.y = y_new;
                 self.k1 = k7;
                 self.report.accepted += 1;
                 self.report.last_error = err;
-                // A step shortened to land on t_end does not shrink the proposal.
-                let h_next = h * fac;
-                if !(last && h_next < self.h.abs()) {
-                    self.h = h_next;
-                }
             } else {
                 self.report.rejected += 1;
-                self.h = h * fac.min(R::ONE);
                 if self.h < h_min {
                     return Err(if ok_vals {
                         OdeError::StepTooSmall { t: self.t }
@@ -385,6 +363,44 @@ where
     let mut s = Dopri5::new(t0, y0, *opts)?;
     let r = s.advance_to(f, t1)?;
     Ok((*s.y(), r))
+}
+
+/// The trial step of an adaptive integrator: the proposed magnitude `h` capped at `h_max`
+/// (0: no cap) and cut to `remaining` if it would reach the end of the call, with whether it
+/// does (the step then lands on the end exactly).
+pub(crate) fn trial_step<R: Real>(h: R, h_max: R, remaining: R) -> (R, bool) {
+    let h = if h_max > R::ZERO { h.min(h_max) } else { h };
+    if h >= remaining {
+        (remaining, true)
+    } else {
+        (h, false)
+    }
+}
+
+/// The step proposed after a trial step of magnitude `h` with error ratio `err` (accepted when
+/// `err <= 1`) by a method whose local error is O(h^5), `proposed` being the proposal that trial
+/// step came from: the classic controller `h_new = h clamp(0.9 err^(-1/5), 0.2, 5)` (Hairer,
+/// Norsett & Wanner, *Solving ODEs I*, sec. II.4; 5 for a zero error, 0.2 for a non-finite one),
+/// never growing after a rejection, and an accepted step shortened to land on the end
+/// (`last`) does not shrink the proposal. Shared by [`Dopri5`] and
+/// [`Magnus4`](super::magnus::Magnus4).
+pub(crate) fn next_step<R: Real>(proposed: R, h: R, err: R, last: bool) -> R {
+    let fac = if err > R::ZERO && err.is_finite() {
+        (R::from_f64(0.9) * err.powf(R::from_f64(-0.2)))
+            .max(R::from_f64(0.2))
+            .min(R::from_f64(5.0))
+    } else if err == R::ZERO {
+        R::from_f64(5.0)
+    } else {
+        R::from_f64(0.2)
+    };
+    if !(err <= R::ONE) {
+        h * fac.min(R::ONE)
+    } else if last && h * fac < proposed {
+        proposed
+    } else {
+        h * fac
+    }
 }
 
 #[cfg(test)]

@@ -11,9 +11,9 @@
 //! `growth - floor` for the band edges. The neutral floor [`neutral_floor`] separates genuine
 //! growth from the rounding noise of the triple eigenvalue 0 at k = 0.
 
-use super::eigen::{eigenvalues, EigenError, Spectrum};
 use super::operator::Coefficients;
 use crate::scalar::Real;
+use crate::solve::eigen::{eigenvalues, EigenError, Spectrum};
 use core::fmt;
 
 /// Most bands [`unstable_bands`] records; more set [`Bands::truncated`].

@@ -29,20 +29,20 @@
 //! between two times is a [`real_propagator`] segment; the host's maps share these segments
 //! between the cells of a k_x0 column and multiply them (`docs/stability.md`, sec. 6), calling
 //! [`sample_real`] on the products. [`shearing_mode_magnus`] integrates the complex propagator with the fourth-order
-//! Magnus method of [`super::magnus`] instead (an independent check; not faster here, see
+//! Magnus method of [`crate::solve::magnus`] instead (an independent check; not faster here, see
 //! `docs/stability.md`).
 //!
 //! At each sample: `G` and the optimal output direction `u1` by repeated squaring of
 //! `Phi Phi^H` until it is rank one (`G^2` is then the Rayleigh quotient of `u1`), and the
 //! instantaneous growth `d ln G / dt = Re(u1^H L~(t) u1)` (the derivative of the top singular
 //! value). The density amplification is the norm of the first row of `Phi~`. The frozen growth
-//! is the largest real part of the eigenvalues of `L~(t)` ([`super::eigen`]).
+//! is the largest real part of the eigenvalues of `L~(t)` ([`crate::solve::eigen`]).
 
-use super::complex::{adjoint, identity, mat_mul, mat_vec, rmat_mul, Cx, Mat4, RMat4};
-use super::eigen::{eigenvalues, eigenvalues_real, EigenError};
-use super::magnus::{Magnus4, MagnusError};
 use super::operator::Coefficients;
 use crate::scalar::Real;
+use crate::solve::complex::{adjoint, identity, mat_mul, mat_vec, rmat_mul, Cx, Mat4, RMat4};
+use crate::solve::eigen::{eigenvalues, eigenvalues_real, EigenError};
+use crate::solve::magnus::{Magnus4, MagnusError};
 use crate::solve::ode::{Dopri5, OdeError, OdeOptions, OdeReport};
 use core::fmt;
 
@@ -211,6 +211,49 @@ fn check_times<R: Real>(
     Ok(())
 }
 
+/// `out[i] = at(times[i])` for each sample time in turn (the drivers' shared loop; `at`
+/// advances the integrator to the time and samples it).
+fn fill<R: Real>(
+    times: &[R],
+    out: &mut [KelvinSample<R>],
+    mut at: impl FnMut(R) -> Result<KelvinSample<R>, KelvinError<R>>,
+) -> Result<(), KelvinError<R>> {
+    for (&t, o) in times.iter().zip(out.iter_mut()) {
+        *o = at(t)?;
+    }
+    Ok(())
+}
+
+/// Advances `ode` to `t` unless it is there already (sample times may repeat).
+fn advance_dopri<R: Real, const N: usize>(
+    ode: &mut Dopri5<R, N>,
+    rhs: &mut impl FnMut(R, &[R; N]) -> [R; N],
+    t: R,
+) -> Result<(), KelvinError<R>> {
+    if t > ode.t() {
+        ode.advance_to(rhs, t).map_err(KelvinError::Ode)?;
+    }
+    Ok(())
+}
+
+/// Dormand-Prince at `Phi_A(0) = I` for the real form, and the generator of `A(t)` of the mode
+/// starting at `(k_x0, k_y0)`.
+fn real_stepper<R: Real>(
+    c: &Coefficients<R>,
+    kx0: R,
+    ky0: R,
+    opts: &OdeOptions<R>,
+) -> Result<(Dopri5<R, 16>, RealGenerator<R>), KelvinError<R>> {
+    let mut y0 = [R::ZERO; 16];
+    for d in 0..4 {
+        if let Some(v) = y0.get_mut(5 * d) {
+            *v = R::ONE;
+        }
+    }
+    let ode = Dopri5::new(R::ZERO, y0, *opts).map_err(KelvinError::Ode)?;
+    Ok((ode, RealGenerator::new(c, kx0, ky0)))
+}
+
 /// The sample at time t from the scaled propagator `phi = Phi~(t)`.
 fn sample<R: Real>(
     c: &Coefficients<R>,
@@ -263,16 +306,14 @@ pub fn shearing_mode<R: Real>(
         let m = scaled_matrix(c, &s, kx0, ky0, t);
         pack(&mat_mul(&m, &unpack(y)))
     };
-    for (&t, o) in times.iter().zip(out.iter_mut()) {
-        if t > ode.t() {
-            ode.advance_to(&mut rhs, t).map_err(KelvinError::Ode)?;
-        }
-        *o = sample(c, &s, kx0, ky0, t, &unpack(ode.y()))?;
-    }
+    fill(times, out, |t| {
+        advance_dopri(&mut ode, &mut rhs, t)?;
+        sample(c, &s, kx0, ky0, t, &unpack(ode.y()))
+    })?;
     Ok(ode.report())
 }
 
-/// As [`shearing_mode`], with the fourth-order Magnus integrator of [`super::magnus`]
+/// As [`shearing_mode`], with the fourth-order Magnus integrator of [`crate::solve::magnus`]
 /// (exponentials of 4x4 matrices: steps not limited by the diffusive stiffness).
 ///
 /// `opts.rtol` bounds the estimated local error of each step relative to the Frobenius norm of
@@ -290,12 +331,12 @@ pub fn shearing_mode_magnus<R: Real>(
     let s = scale_vector(c);
     let mut prop = Magnus4::new(R::ZERO, identity(), *opts).map_err(KelvinError::Magnus)?;
     let mut l = |t: R| scaled_matrix(c, &s, kx0, ky0, t);
-    for (&t, o) in times.iter().zip(out.iter_mut()) {
+    fill(times, out, |t| {
         if t > prop.t() {
             prop.advance_to(&mut l, t).map_err(KelvinError::Magnus)?;
         }
-        *o = sample(c, &s, kx0, ky0, t, prop.phi())?;
-    }
+        sample(c, &s, kx0, ky0, t, prop.phi())
+    })?;
     Ok(prop.report())
 }
 
@@ -439,21 +480,12 @@ pub fn shearing_mode_real<R: Real>(
         return shearing_mode(c, kx0, ky0, times, out, opts);
     }
     check_times(kx0, ky0, times, out)?;
-    let mut y0 = [R::ZERO; 16];
-    for d in 0..4 {
-        if let Some(v) = y0.get_mut(5 * d) {
-            *v = R::ONE;
-        }
-    }
-    let mut ode = Dopri5::new(R::ZERO, y0, *opts).map_err(KelvinError::Ode)?;
-    let gen = RealGenerator::new(c, kx0, ky0);
+    let (mut ode, gen) = real_stepper(c, kx0, ky0, opts)?;
     let mut rhs = |t: R, y: &[R; 16]| flat(&rmat_mul(&gen.at(t), &square(y)));
-    for (&t, o) in times.iter().zip(out.iter_mut()) {
-        if t > ode.t() {
-            ode.advance_to(&mut rhs, t).map_err(KelvinError::Ode)?;
-        }
-        *o = sample_real(c, kx0, ky0, t, &square(ode.y()))?;
-    }
+    fill(times, out, |t| {
+        advance_dopri(&mut ode, &mut rhs, t)?;
+        sample_real(c, kx0, ky0, t, &square(ode.y()))
+    })?;
     Ok(ode.report())
 }
 
@@ -474,19 +506,9 @@ pub fn real_propagator<R: Real>(
     if !(kx0.is_finite() && ky_start.is_finite() && duration.is_finite() && duration >= R::ZERO) {
         return Err(KelvinError::Times);
     }
-    let mut y0 = [R::ZERO; 16];
-    for d in 0..4 {
-        if let Some(v) = y0.get_mut(5 * d) {
-            *v = R::ONE;
-        }
-    }
-    let mut ode = Dopri5::new(R::ZERO, y0, *opts).map_err(KelvinError::Ode)?;
-    let gen = RealGenerator::new(c, kx0, ky_start);
+    let (mut ode, gen) = real_stepper(c, kx0, ky_start, opts)?;
     let mut rhs = |t: R, y: &[R; 16]| flat(&rmat_mul(&gen.at(t), &square(y)));
-    if duration > R::ZERO {
-        ode.advance_to(&mut rhs, duration)
-            .map_err(KelvinError::Ode)?;
-    }
+    advance_dopri(&mut ode, &mut rhs, duration)?;
     Ok((square(ode.y()), ode.report()))
 }
 

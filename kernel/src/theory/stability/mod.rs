@@ -2,29 +2,23 @@
 //!
 //! - [`operator`]: the base state (7.1) and the 4x4 complex operator L(k) of the linearised
 //!   equations of SPEC 4, derived anew (and, for comparison, as printed).
-//! - [`eigen`]: its four eigenvalues (complex Schur), sorted by real part, with a
-//!   characteristic-polynomial residual.
 //! - [`dispersion`]: k_x = 0 normal modes over k_y: the most unstable k_y, the growth rate, the
 //!   unstable bands.
 //! - [`kelvin`]: shearing (Kelvin) modes k = (k_x0, k_y0 - a k_x0 t), integrated in time:
 //!   amplification and instantaneous growth; the real form `T^-1 L T` and segment propagators.
-//! - [`expm`]: the exponential of a 4x4 complex matrix (scaling and squaring, Pade).
-//! - [`magnus`]: the fourth-order Magnus integrator with step doubling (an independent check of
-//!   the Kelvin propagator).
 //! - [`channel`]: a channel of height Delta admits k_n = 2 n pi / Delta only; the critical height
 //!   below which uniform shear is linearly stable.
+//!
+//! The numerical tools these use live in [`crate::solve`]: the complex 4x4 algebra
+//! ([`crate::solve::complex`]), the eigenvalues with their characteristic-polynomial residual
+//! ([`crate::solve::eigen`]), the matrix exponential ([`crate::solve::expm`]), the Magnus
+//! integrator ([`crate::solve::magnus`]) and Dormand-Prince ([`crate::solve::ode`]).
 //!
 //! Everything is allocation-free; solvers return a value and a status and never panic on input.
 
 pub mod channel;
-pub mod complex;
 pub mod dispersion;
-pub mod eigen;
-pub mod expm;
 pub mod kelvin;
-pub mod magnus;
 pub mod operator;
 
-pub use complex::{Cx, Mat4, Vec4};
-pub use eigen::{eigenvalues, EigenError, Spectrum};
 pub use operator::{BaseError, BaseState, Coefficients, Variant};

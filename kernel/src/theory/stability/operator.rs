@@ -40,8 +40,8 @@
 //! `L(c^2 theta0) = c D L(theta0) D^-1`, `D = diag(1, c, c, c^2)`, so every growth rate scales as
 //! theta0^(1/2) at fixed k, and the shear rate a too: `sigma / a` depends on (k, nu0, e) only.
 
-use super::complex::{Cx, Mat4};
 use crate::scalar::Real;
+use crate::solve::complex::{Cx, Mat4};
 use crate::theory::coeffs::{self, CLOSE_PACKING};
 use crate::theory::uniform;
 use core::fmt;

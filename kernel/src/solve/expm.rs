@@ -14,7 +14,16 @@
 //! backward error of `r_m` by the unit roundoff of IEEE double: `exp(A) = r_m(A)` is the exact
 //! exponential of `A + E` with `|E| <= 2^-53 |A|`. The split into even and odd parts,
 //! `p_m(A) = V + U`, `q_m(A) = V - U`, costs 3 (m = 5), 4 (m = 7, 9) or 6 (m = 13) products;
-//! `(V - U) X = V + U` is solved by LU with partial pivoting. Scaling by `2^-s` is exact.
+//! `(V - U) X = V + U` is solved by nalgebra's LU with partial pivoting. Scaling by `2^-s` is
+//! exact.
+//!
+//! Why not nalgebra's own `Matrix::exp` (the same Higham algorithm, with Al-Mohy and Higham's
+//! refinement): it ends in `q.lu().solve(&p).unwrap()`, a panic on a singular or non-finite
+//! denominator, where the kernel returns [`ExpmError`]; and it chooses the degree through
+//! `powf` of matrix norms, computed by simba, which uses the platform's libm (`std`'s `f64`
+//! functions) as soon as any crate in the build enables nalgebra's `std` feature (the host
+//! does), so its bits would depend on the platform and on the build. This version needs only
+//! arithmetic and exact halvings, so it gives the same bits on every target.
 //!
 //! Cost for the Kelvin-mode propagator (`|A|_1` up to ~100): ~6 + 1.5 + s products of 4x4
 //! complex matrices, s <= 5. Nothing is allocated; non-finite input or a singular `q_m` (which
@@ -23,6 +32,7 @@
 use super::complex::{identity, mat_axpy, mat_mul, norm1, Cx, Mat4};
 use crate::scalar::Real;
 use core::fmt;
+use nalgebra::{Complex, Matrix4};
 
 /// Why a matrix exponential could not be formed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -100,8 +110,8 @@ const MAX_SQUARINGS: i32 = 1100;
 /// `exp(a)` (see the module doc). Also returns the number of squarings `s` used.
 ///
 /// ```
-/// use granshear_kernel::theory::stability::complex::{Cx, Mat4};
-/// use granshear_kernel::theory::stability::expm::expm;
+/// use granshear_kernel::solve::complex::{Cx, Mat4};
+/// use granshear_kernel::solve::expm::expm;
 /// // A rotation generator: exp([[0, -w], [w, 0]]) = [[cos w, -sin w], [sin w, cos w]].
 /// let w = 2.5f64;
 /// let mut a: Mat4<f64> = [[Cx::ZERO; 4]; 4];
@@ -204,81 +214,37 @@ fn solve_pade<R: Real>(u: &Mat4<R>, v: &Mat4<R>) -> Result<Mat4<R>, ExpmError> {
     solve4(&q, &p)
 }
 
-/// `x = q^-1 p` for 4x4 complex matrices (Gaussian elimination, partial pivoting).
-pub(crate) fn solve4<R: Real>(q: &Mat4<R>, p: &Mat4<R>) -> Result<Mat4<R>, ExpmError> {
-    let mut a = *q;
-    let mut x = *p;
-    if !(a.iter().flatten().all(|z| z.is_finite()) && x.iter().flatten().all(|z| z.is_finite())) {
+/// `x = q^-1 p` for 4x4 complex matrices by nalgebra's LU decomposition with partial pivoting
+/// (pivots by `|re| + |im|`), in f64 for every `R` as [`super::eigen`] does: arithmetic only,
+/// so the bits do not depend on the platform's libm, and allocation-free on a static `Matrix4`.
+fn solve4<R: Real>(q: &Mat4<R>, p: &Mat4<R>) -> Result<Mat4<R>, ExpmError> {
+    let finite = |m: &Mat4<R>| m.iter().flatten().all(|z| z.is_finite());
+    if !(finite(q) && finite(p)) {
         return Err(ExpmError::NonFinite);
     }
-    for col in 0..4 {
-        // Pivot: the largest |re| + |im| in the column at or below the diagonal.
-        let mut piv = col;
-        let mut best = R::ZERO;
-        for (r, row) in a.iter().enumerate().skip(col) {
-            let z = row[col];
-            let size = z.re.abs() + z.im.abs();
-            if size > best {
-                best = size;
-                piv = r;
-            }
-        }
-        if !(best > R::ZERO) {
-            return Err(ExpmError::Singular);
-        }
-        a.swap(col, piv);
-        x.swap(col, piv);
-        let d = a[col][col];
-        for r in (col + 1)..4 {
-            let f = a[r][col] / d;
-            if f == Cx::ZERO {
-                continue;
-            }
-            let (top, bottom) = a.split_at_mut(r);
-            let (xtop, xbottom) = x.split_at_mut(r);
-            if let (Some(prow), Some(rrow), Some(xp), Some(xr)) = (
-                top.get(col),
-                bottom.first_mut(),
-                xtop.get(col),
-                xbottom.first_mut(),
-            ) {
-                for (rz, pz) in rrow.iter_mut().zip(prow.iter()).skip(col) {
-                    *rz -= f * *pz;
-                }
-                for (rz, pz) in xr.iter_mut().zip(xp.iter()) {
-                    *rz -= f * *pz;
-                }
-            }
-        }
-    }
-    // Back substitution, all four right-hand-side columns at once.
-    for r in (0..4).rev() {
-        let d = a[r][r];
-        let (head, tail) = x.split_at_mut(r + 1);
-        if let Some(xr) = head.last_mut() {
-            let upper = a
-                .get(r)
-                .map_or(&[][..], |row| row.get(r + 1..).unwrap_or(&[]));
-            for (xk, f) in tail.iter().zip(upper.iter()) {
-                for (z, w) in xr.iter_mut().zip(xk.iter()) {
-                    *z -= *f * *w;
-                }
-            }
-            for z in xr.iter_mut() {
-                *z = *z / d;
-            }
-        }
-    }
-    if !x.iter().flatten().all(|z| z.is_finite()) {
+    let wide = |m: &Mat4<R>| {
+        Matrix4::from_fn(|i, j| {
+            let z = m[i][j];
+            Complex::new(z.re.to_f64(), z.im.to_f64())
+        })
+    };
+    let x = wide(q).lu().solve(&wide(p)).ok_or(ExpmError::Singular)?;
+    let out: Mat4<R> = core::array::from_fn(|i| {
+        core::array::from_fn(|j| {
+            let z = x[(i, j)];
+            Cx::new(R::from_f64(z.re), R::from_f64(z.im))
+        })
+    });
+    if !finite(&out) {
         return Err(ExpmError::NonFinite);
     }
-    Ok(x)
+    Ok(out)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::theory::stability::complex::norm_frobenius;
+    use crate::solve::complex::norm_frobenius;
 
     fn taylor(a: &Mat4<f64>) -> Mat4<f64> {
         // exp by a long Taylor series with scaling 2^-10 and squaring (independent path).

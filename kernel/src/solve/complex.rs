@@ -1,9 +1,16 @@
-//! A minimal complex number over [`Real`], for the 4x4 linear-stability operator.
+//! A minimal complex number over [`Real`] and 4x4 complex and real matrices, for the
+//! linear-stability operator ([`crate::theory::stability`]).
 //!
-//! nalgebra's `Complex` (num-complex) needs `num_traits::Num` on the component type, which the
-//! kernel's [`Real`] does not imply; the stability code needs only the field operations, a modulus
-//! and conversions, so it carries its own small type and converts to `Complex<f64>` at the one
-//! place that calls nalgebra (the Schur step in [`super::eigen`]).
+//! Why not nalgebra's `Complex` (num-complex's): its operators need `num_traits::Num` on the
+//! component (with `Rem` and `from_str_radix`) and its modulus `num_traits::Float`, which the
+//! kernel's [`Real`] does not imply (every scalar type, `F32Fast` included, would have to
+//! implement them in full), and the orphan rule forbids adding the operators for `Complex<R>`
+//! here. Its modulus would also go through `Float::hypot`, the platform's libm once num-traits'
+//! `std` is on, and its division is the textbook `a conj(b) / |b|^2`, which overflows where
+//! Smith's algorithm below does not. The stability code needs only the field operations, a
+//! modulus and conversions, so it carries this small type and converts to `Complex<f64>` at the
+//! two places that call nalgebra (the Schur step in [`super::eigen`], the LU solve in
+//! [`super::expm`]).
 
 use crate::scalar::Real;
 use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};

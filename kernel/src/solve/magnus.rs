@@ -1,5 +1,5 @@
 //! Fourth-order Magnus integrator with step-doubling control, for `dPhi/dt = L(t) Phi` with a
-//! 4x4 complex `L(t)` (the shearing-mode propagator of [`super::kelvin`]).
+//! 4x4 complex `L(t)` (the shearing-mode propagator of [`crate::theory::stability::kelvin`]).
 //!
 //! # Method
 //!
@@ -32,15 +32,16 @@
 //! amplification). The step is accepted if that ratio `err <= 1`; the result is the
 //! extrapolated `Phi_f + (Phi_f - Phi_c)/15` (local extrapolation, as Dormand-Prince propagates
 //! its fifth-order solution; by symmetry this is sixth order). The next step is
-//! `h * clamp(0.9 err^(-1/5), 0.2, 5)` (Hairer, Norsett & Wanner, *Solving ODEs I*, sec. II.4).
-//! A step shortened to land on a sample time does not shrink the proposal.
+//! `h * clamp(0.9 err^(-1/5), 0.2, 5)` (Hairer, Norsett & Wanner, *Solving ODEs I*, sec. II.4),
+//! the controller Dormand-Prince uses too ([`super::ode`]). A step shortened to land on a
+//! sample time does not shrink the proposal.
 //!
 //! Cost per macro step: 6 evaluations of L, 3 commutators, 3 exponentials, 3 products.
 
 use super::complex::{commutator, mat_axpy, mat_mul, norm_frobenius, Mat4};
 use super::expm::{expm, ExpmError};
+use super::ode::{next_step, trial_step, OdeOptions, OdeReport};
 use crate::scalar::Real;
-use crate::solve::ode::{OdeOptions, OdeReport};
 use core::fmt;
 
 /// Why a Magnus integration stopped.
@@ -182,14 +183,7 @@ impl<R: Real> Magnus4<R> {
                 return Err(MagnusError::MaxSteps { t: self.t });
             }
             steps += 1;
-            let mut h = self.h;
-            if self.opts.h_max > R::ZERO {
-                h = h.min(self.opts.h_max);
-            }
-            let last = h >= remaining;
-            if last {
-                h = remaining;
-            }
+            let (h, last) = trial_step(self.h, self.opts.h_max, remaining);
             let t = self.t;
             let fail = |error| MagnusError::Expm { t, error };
             let e_c = magnus4_step(l, t, h).map_err(fail)?;
@@ -202,27 +196,14 @@ impl<R: Real> Magnus4<R> {
             let diff = mat_axpy(&phi_f, -R::ONE, &phi_c);
             let scale = self.opts.atol + self.opts.rtol * norm_frobenius(&phi_f);
             let err = norm_frobenius(&diff) * fifteenth / scale;
-            let fac = if err > R::ZERO && err.is_finite() {
-                (R::from_f64(0.9) * err.powf(R::from_f64(-0.2)))
-                    .max(R::from_f64(0.2))
-                    .min(R::from_f64(5.0))
-            } else if err == R::ZERO {
-                R::from_f64(5.0)
-            } else {
-                R::from_f64(0.2)
-            };
+            self.h = next_step(self.h, h, err, last);
             if err <= R::ONE {
                 self.phi = mat_axpy(&phi_f, fifteenth, &diff);
                 self.t = if last { t_end } else { t + h };
                 self.report.accepted += 1;
                 self.report.last_error = err;
-                let h_next = h * fac;
-                if !(last && h_next < self.h) {
-                    self.h = h_next;
-                }
             } else {
                 self.report.rejected += 1;
-                self.h = h * fac.min(R::ONE);
                 if self.h < h_min {
                     return Err(MagnusError::StepTooSmall { t: self.t });
                 }

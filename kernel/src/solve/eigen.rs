@@ -14,12 +14,19 @@
 //!    relative residual `|p(s)| / sum_k |c_k| |s|^k` reported.
 //! 4. Sorted by real part, largest first (ties: larger imaginary part first).
 //!
+//! nalgebra does step 2 (its Schur decomposition is allocation-free on a static `Matrix4` and
+//! returns `None` rather than panicking when QR does not converge). Its Givens rotations take
+//! complex moduli through simba's `hypot`: libm's in a kernel-only build (nalgebra with `libm`,
+//! no `std`), but the platform's when any crate in the build enables nalgebra's `std` (the host
+//! does), so the Schur values can differ in their last bits between such builds; steps 3 and 4
+//! run in `R` through the kernel's own libm. nalgebra's `libm-force` feature would pin this.
+//!
 //! Near a multiple eigenvalue (k -> 0 here: a triple zero with a Jordan block, see
 //! `docs/stability.md`) any method's eigenvalues carry errors ~ eps^(1/m) |M|; the residual
 //! stays small, and that is what the check certifies: each value is a root of the computed
 //! polynomial to within rounding.
 
-use super::complex::{Cx, Mat4};
+use super::complex::{mat_mul, rmat_mul, Cx, Mat4};
 use crate::scalar::Real;
 use core::fmt;
 use nalgebra::{Complex, Matrix4, Schur};
@@ -78,7 +85,7 @@ pub fn char_poly<R: Real>(m: &Mat4<R>) -> [Cx<R>; 4] {
         for (d, row) in shifted.iter_mut().enumerate() {
             row[d] += coef;
         }
-        mk = super::complex::mat_mul(m, &shifted);
+        mk = mat_mul(m, &shifted);
         coef = trace(&mk).scale(-R::ONE / R::from_u32(k));
         c[(4 - k) as usize] = coef;
     }
@@ -89,8 +96,40 @@ fn trace<R: Real>(m: &Mat4<R>) -> Cx<R> {
     m[0][0] + m[1][1] + m[2][2] + m[3][3]
 }
 
-/// Exact power-of-two diagonal balancing of a 4x4 matrix (returns the balanced copy).
-fn balance<R: Real>(m: &Mat4<R>) -> Mat4<R> {
+/// A matrix entry [`balance`] can weigh and scale: real or complex.
+trait Entry<R>: Copy {
+    /// Its modulus.
+    fn size(self) -> R;
+    /// `self * s` for real `s` (exact for the powers of two balancing uses).
+    fn scaled(self, s: R) -> Self;
+}
+
+impl<R: Real> Entry<R> for R {
+    #[inline]
+    fn size(self) -> R {
+        self.abs()
+    }
+    #[inline]
+    fn scaled(self, s: R) -> Self {
+        self * s
+    }
+}
+
+impl<R: Real> Entry<R> for Cx<R> {
+    #[inline]
+    fn size(self) -> R {
+        self.abs()
+    }
+    #[inline]
+    fn scaled(self, s: R) -> Self {
+        self.scale(s)
+    }
+}
+
+/// Exact power-of-two diagonal balancing of a 4x4 matrix (returns the balanced copy): row and
+/// column i are scaled by 1/f and f, f a power of two, until each off-diagonal row sum is
+/// within a factor 2 of its column sum (Parlett & Reinsch, Numer. Math. 13 (1969) 293-304).
+fn balance<R: Real, E: Entry<R>>(m: &[[E; 4]; 4]) -> [[E; 4]; 4] {
     let mut b = *m;
     let two = R::TWO;
     for _sweep in 0..16 {
@@ -100,12 +139,11 @@ fn balance<R: Real>(m: &Mat4<R>) -> Mat4<R> {
             let mut row = R::ZERO;
             for (j, bj) in b.iter().enumerate() {
                 if j != i {
-                    col += bj[i].abs();
-                    row += b[i][j].abs();
+                    col += bj[i].size();
+                    row += b[i][j].size();
                 }
             }
-            let positive = col > R::ZERO && row > R::ZERO;
-            if !positive {
+            if !(col > R::ZERO && row > R::ZERO) {
                 continue;
             }
             let mut f = R::ONE;
@@ -125,10 +163,10 @@ fn balance<R: Real>(m: &Mat4<R>) -> Mat4<R> {
                 changed = true;
                 let inv = R::ONE / f;
                 for z in b[i].iter_mut() {
-                    *z = z.scale(inv);
+                    *z = z.scaled(inv);
                 }
                 for bj in b.iter_mut() {
-                    bj[i] = bj[i].scale(f);
+                    bj[i] = bj[i].scaled(f);
                 }
             }
         }
@@ -223,55 +261,6 @@ fn horner<R: Real>(c: &[Cx<R>; 4], s: Cx<R>) -> (Cx<R>, Cx<R>) {
     (p, dp)
 }
 
-/// [`balance`] for a real matrix (plain absolute values).
-fn balance_real<R: Real>(m: &[[R; 4]; 4]) -> [[R; 4]; 4] {
-    let mut b = *m;
-    let two = R::TWO;
-    for _sweep in 0..16 {
-        let mut changed = false;
-        for i in 0..4 {
-            let mut col = R::ZERO;
-            let mut row = R::ZERO;
-            for (j, bj) in b.iter().enumerate() {
-                if j != i {
-                    col += bj[i].abs();
-                    row += b[i][j].abs();
-                }
-            }
-            if !(col > R::ZERO && row > R::ZERO) {
-                continue;
-            }
-            let mut f = R::ONE;
-            let sum = col + row;
-            let (mut c, mut r) = (col, row);
-            while c < r / two {
-                c *= two;
-                r /= two;
-                f *= two;
-            }
-            while c > r * two {
-                c /= two;
-                r *= two;
-                f /= two;
-            }
-            if c + r < R::from_f64(0.95) * sum {
-                changed = true;
-                let inv = R::ONE / f;
-                for z in b[i].iter_mut() {
-                    *z *= inv;
-                }
-                for bj in b.iter_mut() {
-                    bj[i] *= f;
-                }
-            }
-        }
-        if !changed {
-            break;
-        }
-    }
-    b
-}
-
 /// The eigenvalues of a *real* 4x4 matrix, as [`eigenvalues`] computes them but with the real
 /// Schur decomposition (Francis double-shift QR on real arithmetic: ~3x cheaper than the complex
 /// one). Same balancing, Faddeev-LeVerrier polynomial (real coefficients), guarded Newton polish
@@ -280,7 +269,7 @@ pub fn eigenvalues_real<R: Real>(m: &[[R; 4]; 4]) -> Result<Spectrum<R>, EigenEr
     if !m.iter().all(|row| row.iter().all(|z| z.is_finite())) {
         return Err(EigenError::NonFinite);
     }
-    let b = balance_real(m);
+    let b = balance(m);
     let na = Matrix4::from_fn(|i, j| b[i][j].to_f64());
     let schur =
         Schur::try_new(na, f64::EPSILON, MAX_QR_ITERATIONS).ok_or(EigenError::NotConverged)?;
@@ -307,7 +296,7 @@ fn char_poly_real<R: Real>(m: &[[R; 4]; 4]) -> [Cx<R>; 4] {
         for (d, row) in shifted.iter_mut().enumerate() {
             row[d] += coef;
         }
-        mk = super::complex::rmat_mul(m, &shifted);
+        mk = rmat_mul(m, &shifted);
         coef = -tr(&mk) / R::from_u32(k);
         c[(4 - k) as usize] = Cx::real(coef);
     }
