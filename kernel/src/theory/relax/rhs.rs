@@ -232,33 +232,10 @@ fn for_each_cell<R: Real, M: Model>(
 }
 
 /// The rates d state / dt into `rate` (same layout as `state`, both of length 4 n, n >= 3),
-/// plus the caller's `forcing` if any.
-pub(super) fn rates<R: Real, M: Model>(
-    ch: &Channel<R>,
-    c: &Coefficients<R>,
-    h: R,
-    state: &[R],
-    rate: &mut [R],
-    forcing: Option<&[R]>,
-) {
-    sweep::<R, M, false>(ch, c, h, state, rate, forcing);
-}
-
-/// [`rates`], and in the same sweep the bound of [`stiffness`].
-pub(super) fn rates_and_stiffness<R: Real, M: Model>(
-    ch: &Channel<R>,
-    c: &Coefficients<R>,
-    h: R,
-    state: &[R],
-    rate: &mut [R],
-    forcing: Option<&[R]>,
-) -> (R, R) {
-    sweep::<R, M, true>(ch, c, h, state, rate, forcing)
-}
-
-/// The rates, and with `BOUND` the stiffness bound (else zeros).
+/// plus the caller's `forcing` if any; with `BOUND`, in the same sweep, the bound of
+/// [`stiffness`] (else zeros).
 #[inline]
-fn sweep<R: Real, M: Model, const BOUND: bool>(
+pub(super) fn rates<R: Real, M: Model, const BOUND: bool>(
     ch: &Channel<R>,
     c: &Coefficients<R>,
     h: R,

@@ -1,7 +1,7 @@
 //! Time steps: classical RK4 and the second-order Runge-Kutta-Chebyshev method (module doc of
 //! [`super`]).
 
-use super::rhs::{rates, rates_and_stiffness};
+use super::rhs::rates;
 use super::{Model, Relax, RelaxError};
 use crate::Real;
 
@@ -73,7 +73,7 @@ pub(super) fn advance<R: Real, M: Model>(
     // The first stage's rates and the stiffness bound of the state in one sweep, into the
     // first work vector, where both methods expect F(y_n).
     let m = r.state.len();
-    let (rho, signal) = rates_and_stiffness::<R, M>(
+    let (rho, signal) = rates::<R, M, true>(
         &r.channel,
         &r.coeffs,
         r.h,
@@ -134,7 +134,7 @@ fn rk4<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R) {
         ys[i] = y[i] + half * acc[i];
     }
     for (w, last) in [(half, false), (dt, false), (R::ZERO, true)] {
-        rates::<R, M>(&r.channel, &r.coeffs, r.h, ys, ks, r.forcing);
+        rates::<R, M, false>(&r.channel, &r.coeffs, r.h, ys, ks, r.forcing);
         let weight = if last { R::ONE } else { R::TWO };
         for i in 0..m {
             acc[i] += weight * ks[i];
@@ -196,7 +196,7 @@ fn rkc<R: Real, M: Model>(r: &mut Relax<'_, R, M>, dt: R, s: u32) {
         let nuj = -bj / bjm2;
         let mtj = R::TWO * bj * w1 / bjm1;
         let gtj = -a_prev * mtj;
-        rates::<R, M>(&ch, &co, h, cur, ft, forcing);
+        rates::<R, M, false>(&ch, &co, h, cur, ft, forcing);
         // Y_j overwrites Y_{j-2} element by element.
         for i in 0..m {
             old[i] = (R::ONE - muj - nuj) * y0[i]
