@@ -18,8 +18,10 @@
 //! returns `None` rather than panicking when QR does not converge). Its Givens rotations take
 //! complex moduli through simba's `hypot`: libm's in a kernel-only build (nalgebra with `libm`,
 //! no `std`), but the platform's when any crate in the build enables nalgebra's `std` (the host
-//! does), so the Schur values can differ in their last bits between such builds; steps 3 and 4
-//! run in `R` through the kernel's own libm. nalgebra's `libm-force` feature would pin this.
+//! does), so the Schur values may differ in their last bits between such builds (on x86-64 with
+//! glibc they were identical for the 25 Kelvin samples of `tests/stability_modes.rs`); steps 3
+//! and 4 run in `R` through the kernel's own libm. nalgebra's `libm-force` feature would pin
+//! this.
 //!
 //! Near a multiple eigenvalue (k -> 0 here: a triple zero with a Jordan block, see
 //! `docs/stability.md`) any method's eigenvalues carry errors ~ eps^(1/m) |M|; the residual
