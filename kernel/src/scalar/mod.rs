@@ -60,17 +60,17 @@ pub trait Real:
     const MAX: Self;
     /// The smallest positive normal value (below it floats are subnormal and lose precision).
     const MIN_POSITIVE: Self;
-    /// An exact power of two (2^600 for f64, 2^100 for f32) that lifts any value below
-    /// sqrt(MIN_POSITIVE / EPSILON) out of the subnormals without overflowing.
+    /// An exact power of two (2^600 for f64, 2^100 for f32 and F32Fast) that lifts any value
+    /// below sqrt(MIN_POSITIVE / EPSILON) out of the subnormals without overflowing.
     const TINY_SCALE: Self;
     /// Number of bits in the representation (32 or 64).
     const BITS: u32;
 
     /// Converts from `f64`, rounding to nearest.
     fn from_f64(x: f64) -> Self;
-    /// Widens to `f64` (exact for both implementations).
+    /// Widens to `f64` (exact for every implementation).
     fn to_f64(self) -> f64;
-    /// Converts a count or index exactly (below 2^24 for `f32`).
+    /// Converts a count or index exactly (below 2^24 for the single-precision types).
     fn from_u32(n: u32) -> Self;
     /// The raw bit pattern, widened to `u64` (for golden hashes).
     fn to_bits_u64(self) -> u64;
