@@ -8,11 +8,13 @@
 //! - [`observe`]: the state and its observables as numpy arrays.
 //! - [`theory`]: the kinetic theory (thesis ch. 5-8): transport coefficients, uniform shear, the
 //!   steady Couette solution, the dispersion relation and the relaxation PDE.
+//! - [`relax`]: the relaxation PDE of ch. 8.
 //! - [`errors`]: the exception classes; every kernel and reader error becomes one, with its
 //!   message.
 
 mod errors;
 mod observe;
+mod relax;
 mod scene;
 mod sim;
 mod theory;
