@@ -6,7 +6,8 @@
 //! of the scene file (`particles=300` sets `[particles] count`, `width=50` sets `[box] width`;
 //! a dotted name such as `**{"contact.k_n": 2000.0}` sets any key), and the reader then checks
 //! the result as it checks a file. Three pairs of keys exclude each other (`e` / `eta_n`,
-//! `dt` / `dt_over_tc`, `duration` / `steps`): overriding one removes the other from the text.
+//! `dt` / `dt_over_tc`, `duration` / `steps`): overriding one removes the other from the text;
+//! switching `boundary` to `"lees-edwards"` removes the walls' `gamma` and `mass_ratio`.
 
 use std::path::PathBuf;
 
@@ -54,6 +55,9 @@ const INTEGER_KEYS: [&str; 6] = ["seed", "count", "steps", "slabs", "neighbours"
 
 /// Keys that exclude each other in a scene file.
 const EXCLUSIVE: [(&str, &str); 3] = [("e", "eta_n"), ("dt", "dt_over_tc"), ("duration", "steps")];
+
+/// Boundary keys that only walls have.
+const WALL_ONLY: [&str; 2] = ["gamma", "mass_ratio"];
 
 /// The (section, key) a keyword sets: an alias of [`KEYS`], a capacity key, or a dotted name.
 fn key_of(word: &str) -> PyResult<(String, String)> {
@@ -152,6 +156,19 @@ fn apply(file: &str, text: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyRes
         }
         target.insert(key.clone(), value);
         given.push(key);
+    }
+    // Keys only walls have go with a switch to Lees-Edwards, unless given with it.
+    let to_lees_edwards = overrides.iter().any(|(k, v)| {
+        k.extract::<String>()
+            .is_ok_and(|k| k == "boundary" || k == "boundary.kind")
+            && v.extract::<String>().is_ok_and(|v| v == "lees-edwards")
+    });
+    if let (true, Some(toml::Value::Table(b))) = (to_lees_edwards, table.get_mut("boundary")) {
+        for key in WALL_ONLY {
+            if !given.iter().any(|g| g == key) {
+                b.remove(key);
+            }
+        }
     }
     Ok(table.to_string())
 }
