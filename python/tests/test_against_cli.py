@@ -5,6 +5,7 @@ identity, bit for bit; `Sim.resume` reads the run's checkpoint to the same state
 shortest round-trip form, so equality is exact)."""
 
 import csv
+import subprocess
 from pathlib import Path
 
 import granshear as gs
@@ -48,7 +49,6 @@ def last_frame(path: Path):
 @pytest.mark.parametrize("model", ["frictional", "smooth"])
 def test_positions_by_identity_equal_the_cli_run(cli, tmp_path, model):
     scene_file = tmp_path / "small.toml"
-    scene_file.write_text(SCENE + f'\n')
     text = SCENE.replace('name = "small"', f'name = "small"\nmodel = "{model}"')
     scene_file.write_text(text)
     out = tmp_path / "run"
@@ -89,9 +89,12 @@ def read_csv(path: Path):
 @pytest.mark.parametrize(
     "args, kwargs",
     [
-        ([], {}),
+        (["--coefficients", "printed"], dict(set="printed")),
         (["--coefficients", "printed", "--e", "0.85"], dict(set="printed", e=0.85)),
-        (["--method", "shooting", "--points", "91"], dict(method="shooting", points=91)),
+        (
+            ["--coefficients", "printed", "--method", "shooting", "--points", "91"],
+            dict(set="printed", method="shooting", points=91),
+        ),
         (
             ["--nu-bar", "0.24", "--e", "0.85", "--p", "3.0e-3", "--tau", "-8.0e-4", "--height", "100"],
             dict(nu_bar=0.24, e=0.85, p=3.0e-3, tau=-8.0e-4, height=100.0),
@@ -104,3 +107,13 @@ def test_steady_equals_the_cli_csv(cli, tmp_path, args, kwargs):
     got = gs.steady(**kwargs)
     for key in ("y", "nu", "theta", "ux"):
         assert np.array_equal(got[key], want[key]), key
+
+
+def test_steady_refuses_as_the_cli_does(cli, tmp_path):
+    """The defaults (p = 0.10, tau = -0.0017, nu_bar = 0.12 with the corrected set) have no
+    solution below close packing; Python raises the command line's message."""
+    p = subprocess.run([str(cli), "steady", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert p.returncode != 0
+    with pytest.raises(gs.TheoryError) as e:
+        gs.steady()
+    assert str(e.value) in p.stderr
