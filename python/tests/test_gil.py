@@ -4,7 +4,7 @@ time of each of its iterations; with the GIL held, it could run only before step
 after it returns (the interpreter switches threads only between bytecodes), so its records
 would leave the step's interval empty (checked: the same measurement around
 `sum(range(30_000_000))`, a C call that holds the GIL for 2.6 s, finds the thread in 1 of the
-20 bins; around this step(), in 19)."""
+20 bins; around this step(), in 19 or 20)."""
 
 import threading
 import time
@@ -26,7 +26,7 @@ def test_another_thread_runs_while_step_runs():
     try:
         time.sleep(0.01)
         t0 = time.perf_counter()
-        sim.step(6000)
+        sim.step(20000)
         t1 = time.perf_counter()
     finally:
         stop.set()
@@ -37,3 +37,34 @@ def test_another_thread_runs_while_step_runs():
     bins = 20
     hit = {int((s - t0) / duration * bins) for s in stamps if t0 < s < t1}
     assert len(hit) >= bins - 2, f"the thread ran in only {len(hit)} of {bins} bins"
+
+
+def test_a_sim_in_use_refuses_other_threads_cleanly():
+    """While one thread steps a Sim, a call from another thread raises RuntimeError (PyO3's
+    borrow check) instead of touching the state; the stepping call completes unharmed."""
+    scene = gs.Scene.thesis(particles=2000, width=120, height=120)
+    sim = gs.Sim(scene)
+    errors = []
+    go = threading.Event()
+
+    def intrude():
+        go.wait()
+        time.sleep(0.05)
+        for call in (lambda: sim.step(1), lambda: sim.time):
+            try:
+                call()
+            except RuntimeError as e:
+                errors.append(str(e))
+
+    t = threading.Thread(target=intrude)
+    t.start()
+    go.set()
+    t0 = time.perf_counter()
+    sim.step(20000)
+    busy = time.perf_counter() - t0
+    t.join()
+    assert busy > 0.2, f"the step must outlast the intrusion ({busy:.3f} s)"
+    assert len(errors) == 2 and all("borrowed" in e for e in errors), errors
+    reference = gs.Sim(scene)
+    reference.step(20000)
+    assert sim.steps == 20000 and sim.state_hash() == reference.state_hash()
