@@ -1,5 +1,5 @@
 """Shared fixtures: the repository root, the `granshear` command line (built by cargo if
-needed), and the hashes tests/golden.rs pins (read through tests/golden-hash.sh, so that the
+needed, or $GRANSHEAR_BIN), and the hashes tests/golden.rs pins (read through tests/golden-hash.sh, so that the
 tests compare with the pinned constants themselves, not with copies)."""
 
 import os
@@ -24,7 +24,10 @@ def golden_hash(name: str) -> int:
 
 @pytest.fixture(scope="session")
 def cli() -> Path:
-    """The release `granshear` binary of this checkout (cargo builds it if it is stale)."""
+    """The release `granshear` binary of this checkout (cargo builds it if it is stale), or
+    the one the environment variable GRANSHEAR_BIN names."""
+    if "GRANSHEAR_BIN" in os.environ:
+        return Path(os.environ["GRANSHEAR_BIN"])
     subprocess.run(
         ["cargo", "build", "--release", "-p", "granshear", "--quiet"], cwd=ROOT, check=True
     )
