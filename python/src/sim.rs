@@ -28,7 +28,8 @@ use crate::errors::{chain, shown, CapacityError, CheckpointError, SceneError, St
 use crate::observe;
 use crate::scene::Scene;
 
-/// Particle-steps per GIL release (about 0.1 s of stepping on one core).
+/// Particle-steps per GIL release: a few milliseconds of stepping, so that Ctrl-C answers at
+/// once while the release costs nothing measurable.
 const CHUNK_WORK: u64 = 1 << 20;
 
 /// A simulation of model `M` with the buffers it borrows.

@@ -68,3 +68,27 @@ def test_a_sim_in_use_refuses_other_threads_cleanly():
     reference = gs.Sim(scene)
     reference.step(20000)
     assert sim.steps == 20000 and sim.state_hash() == reference.state_hash()
+
+
+def test_ctrl_c_interrupts_a_long_step_at_a_whole_step():
+    """KeyboardInterrupt (here `_thread.interrupt_main`, what Ctrl-C does) stops step(n)
+    between its chunks; the Sim stays usable and continues the same trajectory."""
+    import _thread
+
+    scene = gs.Scene.thesis(particles=2000, width=120, height=120)
+    sim = gs.Sim(scene)
+    timer = threading.Timer(0.1, _thread.interrupt_main)
+    timer.start()
+    try:
+        sim.step(10_000_000)
+        raise AssertionError("step() was not interrupted")
+    except KeyboardInterrupt:
+        pass
+    finally:
+        timer.cancel()
+    done = sim.steps
+    assert 0 < done < 10_000_000
+    sim.step(100)
+    reference = gs.Sim(scene)
+    reference.step(done + 100)
+    assert sim.state_hash() == reference.state_hash()
