@@ -142,6 +142,9 @@ fn uniform_shear<'py>(
 /// `mean_residual` and `iterations`.
 #[pyfunction]
 #[pyo3(signature = (*, e = None, p = 0.10, tau = -0.0017, nu_bar = 0.12, height = 180.0, points = 181, y = None, set = "corrected", method = "quadrature"))]
+#[pyo3(
+    text_signature = "(*, e=None, p=0.1, tau=-0.0017, nu_bar=0.12, height=180.0, points=181, y=None, set='corrected', method='quadrature')"
+)]
 #[allow(clippy::too_many_arguments)]
 fn steady<'py>(
     py: Python<'py>,
