@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::{shown, TheoryError};
-use crate::theory::{coefficients_for, default_e};
+use crate::theory::{choice, coefficients_for, default_e};
 
 /// Most output times a call records.
 const MAX_OUTPUTS: f64 = 1e6;
@@ -151,24 +151,20 @@ fn relax<'py>(
             "every must be positive with at most {MAX_OUTPUTS:e} outputs, got {every}"
         )));
     }
-    let walls = match walls {
-        "johnson-jackson" => Walls::JohnsonJackson { phi, big_phi },
-        "no-slip" => Walls::NoSlipAdiabatic,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "unknown walls {walls:?}; valid: \"johnson-jackson\", \"no-slip\""
-            )))
-        }
-    };
-    let integrator = match integrator {
-        "rkc" => Integrator::Rkc,
-        "rk4" => Integrator::Rk4,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "unknown integrator {integrator:?}; valid: \"rkc\", \"rk4\""
-            )))
-        }
-    };
+    let walls = choice(
+        "walls",
+        walls,
+        &[
+            ("johnson-jackson", Walls::JohnsonJackson { phi, big_phi }),
+            ("no-slip", Walls::NoSlipAdiabatic),
+        ],
+    )?;
+    let integrator = choice(
+        "integrator",
+        integrator,
+        &[("rkc", Integrator::Rkc), ("rk4", Integrator::Rk4)],
+    )?;
+    let full = choice("model", model, &[("full", true), ("simplified", false)])?;
     let coeffs = coefficients_for(default_e(e), set)?;
     let run = Run {
         start: [&nu, &ux, &uy, &theta],
@@ -183,14 +179,10 @@ fn relax<'py>(
         dt,
         integrator,
     };
-    let out = match model {
-        "full" => py.detach(|| integrate::<Full>(&run, coeffs)),
-        "simplified" => py.detach(|| integrate::<Simplified>(&run, coeffs)),
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "unknown model {model:?}; valid: \"full\", \"simplified\""
-            )))
-        }
+    let out = if full {
+        py.detach(|| integrate::<Full>(&run, coeffs))
+    } else {
+        py.detach(|| integrate::<Simplified>(&run, coeffs))
     }
     .map_err(shown::<TheoryError>)?;
     let d = PyDict::new(py);

@@ -25,15 +25,32 @@ use crate::errors::{shown, TheoryError};
 /// Most grid points a theory function fills.
 const MAX_POINTS: usize = 10_000_000;
 
+/// The option named `value` among `options`, or a `ValueError` naming `what` and the valid
+/// names.
+pub fn choice<T: Copy>(what: &str, value: &str, options: &[(&str, T)]) -> PyResult<T> {
+    options
+        .iter()
+        .find(|(name, _)| *name == value)
+        .map(|&(_, v)| v)
+        .ok_or_else(|| {
+            let valid: Vec<String> = options.iter().map(|(n, _)| format!("{n:?}")).collect();
+            PyValueError::new_err(format!(
+                "unknown {what} {value:?}; valid: {}",
+                valid.join(", ")
+            ))
+        })
+}
+
 /// The coefficient set named `set`.
 pub fn coefficient_set(set: &str) -> PyResult<CoefficientSet> {
-    match set {
-        "corrected" => Ok(CoefficientSet::Corrected),
-        "printed" => Ok(CoefficientSet::Printed),
-        _ => Err(PyValueError::new_err(format!(
-            "unknown coefficient set {set:?}; valid: \"corrected\", \"printed\""
-        ))),
-    }
+    choice(
+        "coefficient set",
+        set,
+        &[
+            ("corrected", CoefficientSet::Corrected),
+            ("printed", CoefficientSet::Printed),
+        ],
+    )
 }
 
 /// The coefficients of `set` for restitution `e`.
@@ -159,15 +176,14 @@ fn steady<'py>(
     method: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let e = default_e(e);
-    let method = match method {
-        "quadrature" => Method::Quadrature,
-        "shooting" => Method::Shooting,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "unknown method {method:?}; valid: \"quadrature\", \"shooting\""
-            )))
-        }
-    };
+    let method = choice(
+        "method",
+        method,
+        &[
+            ("quadrature", Method::Quadrature),
+            ("shooting", Method::Shooting),
+        ],
+    )?;
     let grid: Vec<f64> = match y {
         Some(y) => y.as_array().to_vec(),
         None => {
@@ -229,15 +245,11 @@ fn dispersion<'py>(
     set: &str,
     variant: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let variant = match variant {
-        "derived" => Variant::Derived,
-        "printed" => Variant::Printed,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "unknown variant {variant:?}; valid: \"derived\", \"printed\""
-            )))
-        }
-    };
+    let variant = choice(
+        "variant",
+        variant,
+        &[("derived", Variant::Derived), ("printed", Variant::Printed)],
+    )?;
     if points as usize > MAX_POINTS {
         return Err(PyValueError::new_err(format!(
             "points must be at most {MAX_POINTS}"
