@@ -214,7 +214,10 @@ fn slab_of<R: Real>(u: R, bins: usize) -> Option<usize> {
 
 /// `(scale, y0)` of `bins` slabs over [-Delta/2, Delta/2): height y is at `(y - y0) scale` in
 /// slab units.
-pub(crate) fn slab_units<R: Real, M: Model>(sim: &Sim<'_, R, M>, bins: usize) -> (R, R) {
+pub(crate) fn slab_units<R: Real, M: Model>(
+    sim: &Sim<'_, R, M, impl ContactLaw<R>>,
+    bins: usize,
+) -> (R, R) {
     let height = sim.scene().height;
     (R::from_u32(bins as u32) / height, -height * R::HALF)
 }
@@ -222,7 +225,7 @@ pub(crate) fn slab_units<R: Real, M: Model>(sim: &Sim<'_, R, M>, bins: usize) ->
 /// Calls `add(k, i, velocity)` for every disc i of `sim` inside the `bins` slabs, k its slab
 /// (the disc loop the profile and the stress share).
 pub(crate) fn discs_by_slab<R: Real, M: Model>(
-    sim: &Sim<'_, R, M>,
+    sim: &Sim<'_, R, M, impl ContactLaw<R>>,
     bins: usize,
     mut add: impl FnMut(usize, usize, [R; 2]),
 ) {
