@@ -107,10 +107,12 @@ impl<R: Real> Checked<R> for HertzMindlin<R> {
             let again = -a * (k_t * u_new + eta_t * v_t);
             let size = a * (k_t * (u_new.abs() + u_old.abs() + big_v * dt) + eta_t * big_v);
             ensure!(
-                // (With the absolute error D of a subnormal v_t, times eta_t and k_t dt.)
+                // (With the absolute error D of a subnormal v_t, times eta_t and k_t dt, and of
+                // a subnormal history, times k_t.)
                 le(
                     (again - f_t).abs(),
-                    64.0 * e * (size + limit) + 8.0 * den * (1.0 + a * (1.0 + eta_t + k_t * dt))
+                    64.0 * e * (size + limit)
+                        + 8.0 * den * (1.0 + a * (1.0 + eta_t + k_t * (1.0 + dt)))
                 ),
                 "sliding history u_t = {u_new:e} does not put spring plus dashpot \
                  -a (k_t u_t + eta_t v_t) = {again:e} on the sliding force {f_t:e}"
