@@ -59,6 +59,10 @@ pub enum Command {
     /// A sweep's finished runs as ensembles: means and standard errors over the seeds, block
     /// errors within each run, plots with error bands, a table per swept parameter.
     Aggregate(crate::aggregate::AggregateArgs),
+    /// Every figure and table of the thesis that granshear reproduces, DEM beside theory,
+    /// printed beside corrected, regenerated into one folder with a report (index.html,
+    /// REPORT.md) and a manifest; a rerun reuses what is finished.
+    Reproduce(crate::reproduce::ReproduceArgs),
 }
 
 /// A failed command: the message and the exit status.
@@ -103,6 +107,9 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         Some(Command::Sweep(args)) => crate::sweep::run(&args).map_err(|e| format!("{e:#}")),
         Some(Command::Aggregate(args)) => {
             crate::aggregate::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Reproduce(args)) => {
+            crate::reproduce::run(&args).map_err(|e| format!("{e:#}"))
         }
         Some(Command::Task(args)) => crate::sweep::task::run(&args).map_err(|e| format!("{e:#}")),
     };

@@ -13,6 +13,7 @@ mod output;
 mod plot;
 mod plot_stress;
 mod relax;
+mod reproduce;
 mod run;
 mod stability;
 mod steady;
