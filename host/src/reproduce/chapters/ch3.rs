@@ -27,7 +27,7 @@ pub fn steps(size: Size) -> Vec<Step> {
                 "--cot-min",
                 "0.1",
                 "--cot-max",
-                "1000",
+                "20",
                 "--points",
                 points,
                 "--out",
