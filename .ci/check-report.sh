@@ -6,6 +6,7 @@
 set -euo pipefail
 dir="$1"
 png="${2:-$dir/report.png}"
+mkdir -p "$(dirname "$png")"
 here="$(cd "$(dirname "$0")/.." && pwd)"
 test -s "$dir/index.html" && test -s "$dir/REPORT.md" && test -s "$dir/manifest.toml"
 python3 - "$dir" <<'PY'
