@@ -4,7 +4,7 @@
 //! eigenvalue solver against the characteristic polynomial.
 //!
 //! `cargo test --release -p granshear-tests --test theory_corrected -- --ignored --nocapture`
-//! prints the printed | corrected tables of docs/RESULTS.md (uniform shear, Bagnold, eps_c, the
+//! prints the printed | corrected tables of docs/results/ (uniform shear, Bagnold, eps_c, the
 //! existence band at the thesis's e, the nearest steady solutions, the existence bands on a scan
 //! ten times finer than the map's, the banding onset).
 
@@ -345,7 +345,7 @@ fn corrected_banding_onset_is_where_the_pressure_at_fixed_shear_stress_peaks() {
     }
 }
 
-/// The printed | corrected tables of docs/RESULTS.md.
+/// The printed | corrected tables of docs/results/uniform-shear.md and steady.md.
 #[test]
 #[ignore]
 fn print_tables() {
@@ -386,7 +386,7 @@ fn print_tables() {
             );
         }
     }
-    // The DEM's homogeneous shear (docs/RESULTS.md "Uniform shear", tests/uniform_shear.rs):
+    // The DEM's homogeneous shear (docs/results/uniform-shear.md, tests/uniform_shear.rs):
     // nu = N (pi/4) / L^2 of its boxes, a, theta, P_xy as measured there, against both sets.
     let e_dem = 0.8853567;
     println!("DEM homogeneous shear, bare e = {e_dem}");

@@ -74,7 +74,7 @@ fn restitution_converges_at_second_order() {
 }
 
 #[test]
-#[ignore = "prints the table of docs/RESULTS.md; run with --ignored --nocapture"]
+#[ignore = "prints the table of docs/results/dem-core.md; run with --ignored --nocapture"]
 fn print_restitution_error_table() {
     for n in [12.5, 25.0, 50.0, 100.0, 200.0, 400.0] {
         let a = worst_error(Integrator::AdamsBashforth2, n);

@@ -4,11 +4,11 @@
 //! The measured shear rate, temperature and stresses are compared with the theory at the same
 //! area fraction and shear rate, and the energy balance (viscous heating -P_xy a against the
 //! theory's dissipation chi (5.50) at the measured temperature) is checked: the DEM dissipates
-//! twice what (5.50) says (docs/RESULTS.md, "Uniform shear").
+//! twice what (5.50) says (docs/results/uniform-shear.md).
 //!
 //! The shear cases are slow (a million steps each): `cargo test --release -p granshear-tests
 //! --test uniform_shear -- --ignored --nocapture`; the free-cooling case (Haff's law) runs by
-//! default. The numbers are in docs/RESULTS.md.
+//! default. The numbers are in docs/results/uniform-shear.md.
 
 use granshear_kernel::collision::normal::NormalContact;
 use granshear_kernel::dem::stress::StressSums;
@@ -71,7 +71,7 @@ fn shear(l: f64, n: usize, warm: u64, samples: u32, every: u64) -> Measured {
 }
 
 #[test]
-#[ignore = "a million steps per case; run in release, numbers in docs/RESULTS.md"]
+#[ignore = "a million steps per case; run in release, numbers in docs/results/uniform-shear.md"]
 fn homogeneous_shear_against_the_uniform_shear_theory() {
     let p = Scene::<f64>::thesis().contact;
     let e = NormalContact::new(p.k_n, p.eta_n, 0.5).unwrap().e;
@@ -122,7 +122,7 @@ fn homogeneous_shear_against_the_uniform_shear_theory() {
             "P_xy / theory at theta DEM = {visc}"
         );
         // The energy balance: viscous heating -P_xy a equals the DEM's dissipation, which is
-        // twice (5.50) as printed (docs/RESULTS.md): the 2D hard-disc collision integral gives
+        // twice (5.50) as printed (docs/results/uniform-shear.md): the 2D hard-disc collision integral gives
         // (1 - e^2) sqrt(2/pi) nu^2 g theta^(3/2), twice (5.50)'s 1/sqrt(2 pi). Measured 2.0-2.3
         // (soft discs, the onset of clustering at nu = 0.1): within 20% of 2, far from 1.
         assert!(

@@ -55,7 +55,7 @@ pub struct LadderArgs {
     #[arg(long, value_name = "RUN_DIR")]
     pub cell: Option<PathBuf>,
     /// Rung 4's own run: time units of the smooth thesis shear cell (the last half is measured;
-    /// one cluster from t ~ 3200, docs/RESULTS.md).
+    /// one cluster from t ~ 3200, docs/results/shear-cell.md).
     #[arg(long, default_value_t = 4000.0)]
     pub cell_time: f64,
     /// omega t_c of every case of rungs 1-3: the fraction of time a disc spends in contact,
