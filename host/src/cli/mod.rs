@@ -49,7 +49,7 @@ pub enum Command {
     /// fitted), from a DEM run's parameters, against that run's steady state.
     #[command(allow_negative_numbers = true)]
     Walled(crate::commands::walled::WalledArgs),
-    /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and
+    /// The ladder from DEM to theory: Haff cooling, homogeneous shear (smooth and
     /// frictional), the shear cell slab by slab, each against both coefficient sets.
     #[command(allow_negative_numbers = true)]
     Ladder(crate::commands::ladder::LadderArgs),

@@ -1,5 +1,4 @@
-//! `granshear ladder`: the DEM as the referee of the kinetic theory, rung by rung (issue 10,
-//! section 3), each rung's DEM measurement (mean over seeds +- standard error, block averages
+//! `granshear ladder`: the DEM as the referee of the kinetic theory, rung by rung: each rung's DEM measurement (mean over seeds +- standard error, block averages
 //! over time within each run) tabulated against the theory with both coefficient sets
 //! (`theory::coeffs::CoefficientSet::{Printed, Corrected}`).
 //!

@@ -1,4 +1,4 @@
-//! `granshear stability ...`: linear stability of uniform shear (thesis ch. 7, issue 6).
+//! `granshear stability ...`: linear stability of uniform shear (thesis ch. 7).
 //!
 //! Each subcommand evaluates the kernel's [`granshear_kernel::theory::stability`] on a grid,
 //! writes a CSV and an SVG plot into `--out`, and prints a summary. Maps run on a rayon pool of
