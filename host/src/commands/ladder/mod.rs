@@ -1,5 +1,6 @@
-//! `granshear ladder`: the DEM as the referee of the kinetic theory, rung by rung: each rung's DEM measurement (mean over seeds +- standard error, block averages
-//! over time within each run) tabulated against the theory with both coefficient sets
+//! `granshear ladder`: the DEM as the referee of the kinetic theory, rung by rung: each rung's
+//! DEM measurement (mean over seeds +- standard error, block averages over time within each
+//! run) tabulated against the theory with both coefficient sets
 //! (`theory::coeffs::CoefficientSet::{Printed, Corrected}`).
 //!
 //! 1. [`haff`]: free cooling of smooth discs: the cooling rate against chi0 (tests g and chi).
