@@ -49,7 +49,7 @@ pub enum Command {
     /// fitted), from a DEM run's parameters, against that run's steady state.
     #[command(allow_negative_numbers = true)]
     Walled(crate::commands::walled::WalledArgs),
-    /// The ladder from DEM to theory (issue 10): Haff cooling, homogeneous shear (smooth and
+    /// The ladder from DEM to theory: Haff cooling, homogeneous shear (smooth and
     /// frictional), the shear cell slab by slab, each against both coefficient sets.
     #[command(allow_negative_numbers = true)]
     Ladder(crate::commands::ladder::LadderArgs),
@@ -62,6 +62,10 @@ pub enum Command {
     /// A sweep's finished runs as ensembles: means and standard errors over the seeds, block
     /// errors within each run, plots with error bands, a table per swept parameter.
     Aggregate(crate::commands::aggregate::AggregateArgs),
+    /// Every figure and table of the thesis that granshear reproduces, DEM beside theory,
+    /// printed beside corrected, regenerated into one folder with a report (index.html,
+    /// REPORT.md) and a manifest; a rerun reuses what is finished.
+    Reproduce(crate::commands::reproduce::ReproduceArgs),
 }
 
 /// A failed command: the message and the exit status.
@@ -133,6 +137,9 @@ pub fn dispatch(cli: Cli) -> Result<(), Failure> {
         }
         Some(Command::Task(args)) => {
             crate::commands::sweep::task::run(&args).map_err(|e| format!("{e:#}"))
+        }
+        Some(Command::Reproduce(args)) => {
+            crate::commands::reproduce::run(&args).map_err(|e| format!("{e:#}"))
         }
     };
     done.map_err(Failure::from)

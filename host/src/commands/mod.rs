@@ -7,6 +7,7 @@ pub mod collide;
 pub mod ladder;
 pub mod plot;
 pub mod relax;
+pub mod reproduce;
 pub mod run;
 pub mod stability;
 pub mod steady;

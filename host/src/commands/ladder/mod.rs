@@ -1,6 +1,6 @@
-//! `granshear ladder`: the DEM as the referee of the kinetic theory, rung by rung (issue 10,
-//! section 3), each rung's DEM measurement (mean over seeds +- standard error, block averages
-//! over time within each run) tabulated against the theory with both coefficient sets
+//! `granshear ladder`: the DEM as the referee of the kinetic theory, rung by rung: each rung's
+//! DEM measurement (mean over seeds +- standard error, block averages over time within each
+//! run) tabulated against the theory with both coefficient sets
 //! (`theory::coeffs::CoefficientSet::{Printed, Corrected}`).
 //!
 //! 1. [`haff`]: free cooling of smooth discs: the cooling rate against chi0 (tests g and chi).
@@ -55,7 +55,7 @@ pub struct LadderArgs {
     #[arg(long, value_name = "RUN_DIR")]
     pub cell: Option<PathBuf>,
     /// Rung 4's own run: time units of the smooth thesis shear cell (the last half is measured;
-    /// one cluster from t ~ 3200, docs/RESULTS.md).
+    /// one cluster from t ~ 3200, docs/results/shear-cell.md).
     #[arg(long, default_value_t = 4000.0)]
     pub cell_time: f64,
     /// omega t_c of every case of rungs 1-3: the fraction of time a disc spends in contact,
