@@ -57,7 +57,8 @@ impl<R: Real> Checked<R> for HertzMindlin<R> {
         let (f_n, f_t, overlap) = (x(c.f_n), x(c.f_t), x(c.overlap));
         ensure!(f_n >= 0.0, "Hertz F_n = {f_n:e} pulls");
         let (k_n, eta_n, k_t, eta_t, mu) = (x(p.k_n), x(p.eta_n), x(p.k_t), x(p.eta_t), x(p.mu));
-        let a = (0.25 * x(p.diameter) * overlap).sqrt();
+        // (Two roots, not the root of the product, which underflows for tiny discs.)
+        let a = (0.25 * x(p.diameter)).sqrt() * overlap.sqrt();
         let (dvx, dvy) = (x(kin.dvx), x(kin.dvy));
         let dv = dvx.hypot(dvy);
         let (nx, ny) = g.n;
