@@ -170,9 +170,12 @@ fn a_run_killed_at_many_moments_resumes_to_the_same_bits() {
             std::thread::sleep(moment());
         }
         if let Some(status) = child.try_wait().unwrap() {
-            // The run reached its end: everything must equal the straight run.
+            // The run reached its end: everything must equal the straight run. A kill that
+            // landed after the final checkpoint leaves a complete run, which a resume refuses
+            // to extend; its files are then the straight run's too.
             let err = child.wait_with_output().unwrap().stderr;
-            assert!(status.success(), "{}", String::from_utf8_lossy(&err));
+            let err = String::from_utf8_lossy(&err);
+            assert!(status.success() || err.contains("is complete"), "{err}");
             assert_same(&reference, &out);
             cycles += 1;
             started = false;
