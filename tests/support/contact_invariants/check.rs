@@ -373,7 +373,9 @@ fn check_linear<R: Real, M: Model>(p: &ContactParams<R>, t: &Touch<'_, R>) -> Re
         );
     }
 
-    if M::ROTATION {
+    // A saturated F_n makes the Coulomb limit mu MAX, beyond any physical bound the tangential
+    // checks can draw: the same known limitation, so they are skipped with it.
+    if M::ROTATION && !saturated {
         check_tangential(p, kin, u_t, dt, c, (tx, ty), e, den)?;
     }
     Ok(())

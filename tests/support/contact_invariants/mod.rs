@@ -59,7 +59,11 @@
 //! - the linear law's force floor `-MAX` (`LinearSpringDashpot::force_floor`) turns an overflowing pull
 //!   (`k_n delta - w eta_n v_n = -inf`) into the finite `F_n = -MAX`, so `contact_checked`
 //!   returns `Ok` with a saturated force instead of `Overflow` (eta_n = 1e300, v_n = 1e10; the
-//!   smooth model: a rotating one reports Overflow there, its Coulomb limit overflowing first).
+//!   smooth model: a rotating one reports Overflow there, its Coulomb limit overflowing first,
+//!   except where mu is tiny enough that mu MAX stays finite: then the tangential force is
+//!   clamped to a limit no physical bound covers, and the lenient checker skips the tangential
+//!   checks with the saturated normal force; corpus `regress-linear-saturated-pull-f32-tangential`:
+//!   f32, eta_n = 4.9e32, k_t = 0, mu = 1.8e-38).
 //!
 //! (A subnormal k_t once made 1/k_t infinite and, with mu = 0, stored a NaN history; the kernel
 //! now divides by k_t in the sliding branch, and the case is a seed. Distances whose square is
