@@ -9,8 +9,12 @@
 //!   moving half a diameter per step, or its rim by half a diameter, passes through contacts
 //!   without resolving them: no state a run of this scene reaches is that fast), the walls
 //!   too;
-//! - the previous forces, torques and tangential histories finite, and the clock finite
-//!   (time >= 0, the seam offset in [0, W], the displacement bounds >= 0).
+//! - the previous forces, torques and tangential histories finite, and the previous force and
+//!   torque of each free disc within the same resolution: |F| dt^2 / m <= sigma / 2 and
+//!   |tau| dt^2 / I <= 1 (the Adams-Bashforth step extrapolates from them: a larger one would on
+//!   its own move the disc half a diameter, or turn it a radian, in one step; a contact's force
+//!   k_n delta with delta << sigma stays far below), and the clock finite (time >= 0, the seam
+//!   offset in [0, W], the displacement bounds >= 0).
 
 use super::*;
 
@@ -136,6 +140,16 @@ impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
             && finite(&self.b.history[1][..]))
         {
             return bad("a previous torque or a tangential history is not finite");
+        }
+        let dt2 = s.dt * s.dt;
+        let (f_max, t_max) = (s.diameter() * R::HALF * s.mass / dt2, s.inertia / dt2);
+        let force_ok = d.force_prev[..]
+            .iter()
+            .take(f)
+            .all(|p| p[0] * p[0] + p[1] * p[1] <= f_max * f_max);
+        let torque_ok = d.torque_prev[..].iter().take(f).all(|t| t.abs() <= t_max);
+        if !(force_ok && torque_ok) {
+            return bad("a disc's previous force or torque would move it more than half a diameter, or turn it more than a radian, in one step");
         }
         let c = &self.clock;
         let wall_ok = c.walls.iter().all(|w| {
