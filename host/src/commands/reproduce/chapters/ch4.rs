@@ -88,7 +88,7 @@ pub fn section(root: &Path, size: Size) -> Result<Section> {
                     vec!["particles in contact".into(), format!("~{THESIS_IN_CONTACT} %"), format!("{} % ({} pairs)", sig(in_contact), sig(pairs)), "the thesis gives no averaging window; its cluster may be colder or denser".into()],
                     vec!["binary contacts".into(), format!("{THESIS_BINARY} %"), format!("{} %", sig(binary)), "a gas of binary collisions in both".into()],
                     vec!["sliding contacts".into(), "-".into(), format!("{} %", sig(sliding)), "-".into()],
-                    vec!["P_yy".into(), "2.5e-3".into(), stress("P_yy         :"), "the thesis's are 9 and 14 times ours in steady runs, in units it does not state (docs/results/shear-cell.md)".into()],
+                    vec!["P_yy".into(), "2.5e-3".into(), stress("P_yy         :"), "the thesis does not state its units (docs/results/shear-cell.md)".into()],
                     vec!["P_xy".into(), "-1.7e-3".into(), stress("P_xy         :"), "".into()],
                 ],
             },

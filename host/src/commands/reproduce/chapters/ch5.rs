@@ -37,7 +37,7 @@ fn rungs(size: Size) -> Vec<(&'static str, &'static str, &'static str)> {
 /// The section: each rung's table and plot.
 pub fn section(_root: &Path, size: Size) -> Result<Section> {
     let mut items = vec![Item::Text(
-        "The printed dissipation (5.50) is half the DEM's: free cooling gives chi0 twice the printed value, and uniform shear at the printed set is 2.0-2.2 times too hot. The corrected set (dissipation twice (5.50), from the 2D collision integral) matches free cooling to a few per cent; each table gives both sets beside the DEM, errors as theory / DEM - 1.".into(),
+        "The printed dissipation (5.50) against the corrected one (twice (5.50), from the 2D collision integral), each beside the DEM: the tables give chi0 in free cooling and the temperature and stresses of homogeneous shear for both sets, errors as theory / DEM - 1.".into(),
     )];
     for (stem, label, caption) in rungs(size) {
         let dir = PathBuf::from(LADDER);

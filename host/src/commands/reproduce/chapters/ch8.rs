@@ -52,7 +52,7 @@ pub fn steps(size: Size) -> Vec<Step> {
 /// The section.
 pub fn section(root: &Path, _size: Size) -> Result<Section> {
     let mut items = vec![Item::Text(
-        "The PDE starts from a degree-10 Legendre fit of the DEM's profiles at t = 100, on 180 cells with the thesis's walls (phi = 0.20, Phi = 0.24) and e_eff(0.8854, mu = 0.2) = 0.8362. The thesis found the PDE's u_y an order of magnitude below the DEM's; the summaries give the ratio for each set (rms u_y of the PDE over the DEM's, median over time) and the merger times.".into(),
+        "The PDE starts from a degree-10 Legendre fit of the DEM's profiles at t = 100, on 180 cells with the thesis's walls (phi = 0.20, Phi = 0.24) and the restitution of the DEM's contact law with rotation folded in, e_eff (5.35), as the summaries print it. The thesis found the PDE's u_y an order of magnitude below the DEM's; the summaries give the ratio for each set (rms u_y of the PDE over the DEM's, median over time) and the merger times.".into(),
     )];
     let dem_dir = PathBuf::from(id("printed"));
     items.push(Item::Figure {
