@@ -60,14 +60,15 @@ def test_a_sim_in_use_refuses_other_threads_cleanly():
     t.start()
     go.set()
     t0 = time.perf_counter()
-    sim.step(20000)
+    # long enough to outlast the intrusion on a quiet machine too (20,000 steps took 0.197 s)
+    sim.step(100000)
     busy = time.perf_counter() - t0
     t.join()
     assert busy > 0.2, f"the step must outlast the intrusion ({busy:.3f} s)"
     assert len(errors) == 2 and all("borrowed" in e for e in errors), errors
     reference = gs.Sim(scene)
-    reference.step(20000)
-    assert sim.steps == 20000 and sim.state_hash() == reference.state_hash()
+    reference.step(100000)
+    assert sim.steps == 100000 and sim.state_hash() == reference.state_hash()
 
 
 def test_ctrl_c_interrupts_a_long_step_at_a_whole_step():
