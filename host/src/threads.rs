@@ -1,79 +1,278 @@
-//! The host's executor for the kernel's parallel step: a rayon thread pool; and the one
-//! meaning of every command's `--threads N`: N worker threads, 0 for all cores.
+//! The host's executor for the kernel's parallel step, and the one meaning of every command's
+//! `--threads`: N worker threads in all (the calling thread is one of them), 0 for all cores.
+//!
+//! The thesis scene's step takes about 25 us on one core, and the parallel step hands out work
+//! twice per step (module `dem::parallel` of the kernel), so a hand-out must cost well under a
+//! microsecond. A general pool (rayon's `install`) parks the calling thread on a condition
+//! variable and wakes workers through the kernel, tens of microseconds a round on this machine
+//! (measured: the parallel step on rayon ran at 3.97e7 particle-steps/s on one thread against
+//! 1.58e8 serial). [`Pool`] keeps its workers spinning on one atomic word between hand-outs
+//! (parking them after [`SPIN`] without work), and the calling thread takes jobs too.
+//!
+//! Protocol: the caller writes the round's job table, then publishes the round number in one
+//! atomic word; each thread runs a fixed share of the jobs and counts them done; the caller
+//! returns when all are. The share is fixed (thread w of T runs the jobs k with
+//! (len - 1 - k) mod T = w; the caller is thread 0 and so runs the last job) so that a strip of
+//! the kernel's step stays on one core from step to step, with its data in that core's cache;
+//! with jobs claimed first-come the strips changed cores at random and a step took up to twice as
+//! long. The caller runs the last strip, the one with the wall discs, which it also moves between
+//! the phases. Every job is run exactly once, and the results do not depend on which thread ran
+//! it (the kernel's jobs write disjoint data).
+
+use std::cell::Cell;
+use std::marker::PhantomData;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicU64, AtomicUsize, Ordering::SeqCst};
+use std::sync::Arc;
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 use granshear_kernel::dem::{Executor, Job};
-use rayon::prelude::*;
 
-/// The number of threads `--threads n` asks for: `n`, or all cores for 0.
+/// How long a worker spins without work before it parks.
+pub const SPIN: Duration = Duration::from_micros(200);
+
+/// The number of threads `--threads n` asks for: `n`, or all cores for 0. Warns (on stderr)
+/// when `n` exceeds the cores: spinning workers then take turns on a core and every step waits
+/// for the slowest.
 pub fn count(n: usize) -> anyhow::Result<usize> {
+    let cores = std::thread::available_parallelism().map(usize::from);
     if n > 0 {
+        if let Ok(cores) = cores {
+            if n > cores {
+                eprintln!(
+                    "warning: --threads {n} is more than this machine's {cores} cores; \
+                     the threads will take turns and the parallel step will be slower"
+                );
+            }
+        }
         return Ok(n);
     }
-    std::thread::available_parallelism()
-        .map(usize::from)
-        .map_err(|e| anyhow::anyhow!("--threads 0 (all cores): cannot count the cores: {e}"))
+    cores.map_err(|e| anyhow::anyhow!("--threads 0 (all cores): cannot count the cores: {e}"))
 }
 
-/// A pool of worker threads running the kernel's jobs.
+/// Runs job `k` of the table at `jobs` (a `*mut J`).
+type RunFn = unsafe fn(jobs: *mut (), k: usize);
+
+/// Runs job `k` of a `[J]` whose first element is at `jobs`.
+///
+/// # Safety
+/// `jobs` points to a live `[J]` of more than `k` elements, and no other reference to element
+/// `k` exists while this runs.
+unsafe fn run_job<J: Job>(jobs: *mut (), k: usize) {
+    // SAFETY: by the caller's contract, element k is in bounds and exclusively ours.
+    unsafe { (*jobs.cast::<J>().add(k)).run() }
+}
+
+/// What the caller and the workers share.
+struct Shared {
+    /// The current round (0: none yet).
+    round: AtomicU64,
+    /// The current round's job table: its start, its length and how to run an element.
+    table: AtomicPtr<()>,
+    len: AtomicUsize,
+    run: AtomicUsize,
+    /// Threads in all.
+    threads: usize,
+    /// Jobs of the current round finished.
+    done: AtomicUsize,
+    /// A job panicked.
+    panicked: AtomicBool,
+    stop: AtomicBool,
+}
+
+impl Shared {
+    /// Runs thread `w`'s share of the current round's jobs.
+    fn work(&self, w: usize) {
+        // The table was written before the round was published, and the next round's cannot be
+        // written before every job of this one, ours included, is done.
+        let (table, len, run) = (
+            self.table.load(SeqCst),
+            self.len.load(SeqCst),
+            self.run.load(SeqCst),
+        );
+        let mut ran = 0;
+        for k in (0..len).rev().skip(w).step_by(self.threads) {
+            // SAFETY: `run` was stored from a `RunFn` for this round's table, which stays
+            // alive until `done` reaches `len`; job k belongs to this thread alone.
+            let result = catch_unwind(AssertUnwindSafe(|| unsafe {
+                let run: RunFn = std::mem::transmute::<usize, RunFn>(run);
+                run(table, k)
+            }));
+            if result.is_err() {
+                self.panicked.store(true, SeqCst);
+            }
+            ran += 1;
+        }
+        self.done.fetch_add(ran, SeqCst);
+    }
+}
+
+/// A pool of spinning worker threads running the kernel's jobs (module doc). Not shareable
+/// between threads: one caller at a time.
 pub struct Pool {
-    pool: rayon::ThreadPool,
+    shared: Arc<Shared>,
+    workers: Vec<JoinHandle<()>>,
+    round: Cell<u64>,
+    not_sync: PhantomData<Cell<()>>,
 }
 
 impl Pool {
-    /// A pool of `threads` threads (>= 1).
+    /// A pool of `threads` threads in all (>= 1): the caller and `threads - 1` workers.
     pub fn new(threads: usize) -> Result<Self, String> {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.max(1))
-            .build()
-            .map(|pool| Self { pool })
-            .map_err(|e| format!("cannot start {threads} threads: {e}"))
+        let shared = Arc::new(Shared {
+            round: AtomicU64::new(0),
+            threads: threads.max(1),
+            table: AtomicPtr::new(std::ptr::null_mut()),
+            len: AtomicUsize::new(0),
+            run: AtomicUsize::new(0),
+            done: AtomicUsize::new(0),
+            panicked: AtomicBool::new(false),
+            stop: AtomicBool::new(false),
+        });
+        let mut workers = Vec::new();
+        for w in 1..threads.max(1) {
+            let s = Arc::clone(&shared);
+            let handle = std::thread::Builder::new()
+                .name(format!("granshear-worker-{w}"))
+                .spawn(move || worker(&s, w))
+                .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
+            workers.push(handle);
+        }
+        Ok(Self {
+            shared,
+            workers,
+            round: Cell::new(0),
+            not_sync: PhantomData,
+        })
+    }
+}
+
+/// Worker `w`: waits for a new round (spinning, then parked), does its share, waits again.
+fn worker(s: &Shared, w: usize) {
+    let mut seen = 0u64;
+    loop {
+        let mut since = None;
+        let mut spins = 0u32;
+        seen = loop {
+            if s.stop.load(SeqCst) {
+                return;
+            }
+            let round = s.round.load(SeqCst);
+            if round != seen {
+                break round;
+            }
+            spins = spins.wrapping_add(1);
+            if !spins.is_multiple_of(256) {
+                std::hint::spin_loop();
+                continue;
+            }
+            let start = *since.get_or_insert_with(Instant::now);
+            if start.elapsed() > SPIN {
+                std::thread::park();
+            }
+        };
+        s.work(w);
     }
 }
 
 impl Executor for Pool {
     fn run<J: Job>(&self, jobs: &mut [J]) {
-        self.pool
-            .install(|| jobs.par_iter_mut().for_each(|job| job.run()));
+        if self.workers.is_empty() || jobs.len() <= 1 {
+            for job in jobs {
+                job.run();
+            }
+            return;
+        }
+        let s = &*self.shared;
+        // Round 0 means none: skip it when the counter wraps.
+        let round = self.round.get().wrapping_add(1).max(1);
+        self.round.set(round);
+        s.done.store(0, SeqCst);
+        s.table.store(jobs.as_mut_ptr().cast(), SeqCst);
+        s.len.store(jobs.len(), SeqCst);
+        s.run.store(run_job::<J> as RunFn as usize, SeqCst);
+        s.round.store(round, SeqCst);
+        for w in &self.workers {
+            w.thread().unpark();
+        }
+        s.work(0);
+        while s.done.load(SeqCst) < jobs.len() {
+            std::hint::spin_loop();
+        }
+        if s.panicked.swap(false, SeqCst) {
+            panic!("a job of the parallel step panicked on a worker thread");
+        }
+    }
+}
+
+impl Drop for Pool {
+    fn drop(&mut self) {
+        self.shared.stop.store(true, SeqCst);
+        for w in &self.workers {
+            w.thread().unpark();
+        }
+        for w in self.workers.drain(..) {
+            let _ = w.join();
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::Pool;
-    use granshear_kernel::dem::observe::state_hash;
-    use granshear_kernel::dem::{Capacity, Frictional, Parallel, Scene, Sim};
-    use granshear_kernel::rng::Rng;
+    use granshear_kernel::dem::{Executor, Job};
 
-    /// The hash after 400 steps of a 600-disc shear cell, serial (`threads` = 0) or on a pool.
-    fn hash(threads: usize) -> u64 {
-        let mut scene = Scene::<f64>::thesis();
-        scene.particles = 600;
-        scene.width = 50.0;
-        scene.height = 50.0;
-        let cap = Capacity::new(scene.discs(), 16, 2500);
-        let size = cap.storage::<Frictional>();
-        let (mut r, mut i) = (vec![0.0; size.reals], vec![0; size.indices]);
-        let psize = Parallel::<f64>::storage(&cap);
-        let (mut pr, mut pi) = (vec![0.0; psize.reals], vec![0; psize.indices]);
-        let mut sim = Sim::<f64, Frictional>::new(&scene, &cap, &mut r, &mut i).unwrap();
-        sim.randomize(&mut Rng::new(8), 2.0).unwrap();
-        if threads == 0 {
-            sim.run(400).unwrap();
-        } else {
-            let pool = Pool::new(threads).unwrap();
-            let mut par = Parallel::new(&cap, &mut pr, &mut pi, 4 * threads).unwrap();
-            for _ in 0..400 {
-                sim.step_parallel(&mut par, &pool).unwrap();
-            }
+    /// A job that records which job it was and how often it ran.
+    struct Count {
+        k: usize,
+        runs: usize,
+        seen: usize,
+    }
+
+    impl Job for Count {
+        fn run(&mut self) {
+            self.runs += 1;
+            self.seen = self.k;
         }
-        state_hash(&sim)
     }
 
     #[test]
-    fn one_two_and_three_threads_give_the_serial_state_bit_for_bit() {
-        let serial = hash(0);
-        for threads in [1, 2, 3] {
-            assert_eq!(hash(threads), serial, "{threads} threads");
+    fn every_job_runs_exactly_once_in_every_round() {
+        for threads in [1, 2, 3, 5] {
+            let pool = Pool::new(threads).unwrap();
+            for round in 0..2000 {
+                let len = 1 + round % 9;
+                let mut jobs: Vec<Count> = (0..len)
+                    .map(|k| Count {
+                        k,
+                        runs: 0,
+                        seen: usize::MAX,
+                    })
+                    .collect();
+                pool.run(&mut jobs);
+                for (k, j) in jobs.iter().enumerate() {
+                    assert_eq!((j.runs, j.seen), (1, k), "{threads} threads, round {round}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn workers_wake_from_parking() {
+        let pool = Pool::new(2).unwrap();
+        for _ in 0..3 {
+            // Longer than the spin time: the worker parks between rounds.
+            std::thread::sleep(super::SPIN * 3);
+            let mut jobs: Vec<Count> = (0..4)
+                .map(|k| Count {
+                    k,
+                    runs: 0,
+                    seen: 0,
+                })
+                .collect();
+            pool.run(&mut jobs);
+            assert!(jobs.iter().all(|j| j.runs == 1));
         }
     }
 }

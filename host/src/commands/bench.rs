@@ -34,8 +34,8 @@ pub struct BenchArgs {
     /// Only this integrator.
     #[arg(long, value_enum)]
     pub integrator: Option<IntegratorArg>,
-    /// Force-computation threads (0 = all cores): 1 runs the serial step, more the parallel
-    /// step on a pool; the results are bit-identical for any number.
+    /// Threads (0 = all cores): 1 times the serial step; N > 1 times the serial step, then the
+    /// parallel step on 1 and on N threads (bit-identical results, the same hash).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
 }
@@ -58,9 +58,14 @@ pub enum IntegratorArg {
     Vv,
 }
 
-/// Runs the benchmark and prints one line per configuration.
+/// Runs the benchmark and prints one line per configuration: the serial step, and with
+/// `--threads N` (N > 1) also the parallel step on 1 and on N threads, with their speed-ups.
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     let threads = crate::threads::count(args.threads).map_err(|e| format!("{e:#}"))?;
+    let mut steppers = vec![Stepper::Serial];
+    if threads > 1 {
+        steppers.extend([Stepper::Parallel(1), Stepper::Parallel(threads)]);
+    }
     for (integrator, arg, name) in [
         (Integrator::AdamsBashforth2, IntegratorArg::Ab2, "ab2"),
         (Integrator::VelocityVerlet, IntegratorArg::Vv, "vv"),
@@ -68,22 +73,40 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         if args.integrator.is_some_and(|i| i != arg) {
             continue;
         }
-        if args.model.is_none_or(|m| m == ModelArg::Frictional) {
-            one::<Frictional>(args, threads, integrator, name)?;
-        }
-        if args.model.is_none_or(|m| m == ModelArg::Smooth) {
-            one::<Smooth>(args, threads, integrator, name)?;
+        for (model, run) in [
+            (ModelArg::Frictional, one::<Frictional> as OneFn),
+            (ModelArg::Smooth, one::<Smooth> as OneFn),
+        ] {
+            if args.model.is_some_and(|m| m != model) {
+                continue;
+            }
+            let mut serial = None;
+            for &stepper in &steppers {
+                let rate = run(args, stepper, integrator, name, serial)?;
+                serial = serial.or(Some(rate));
+            }
         }
     }
     Ok(())
 }
 
+/// The serial step, or the parallel step on a pool of this many threads.
+#[derive(Clone, Copy, Debug)]
+enum Stepper {
+    Serial,
+    Parallel(usize),
+}
+
+type OneFn = fn(&BenchArgs, Stepper, Integrator, &str, Option<f64>) -> Result<f64, String>;
+
+/// Times one configuration from the seeded start and prints its line; returns the rate.
 fn one<M: Model>(
     args: &BenchArgs,
-    threads: usize,
+    stepper: Stepper,
     integrator: Integrator,
     name: &str,
-) -> Result<(), String> {
+    serial: Option<f64>,
+) -> Result<f64, String> {
     let mut scene = Scene::<f64>::thesis();
     scene.integrator = integrator;
     scene.skin = args.skin;
@@ -100,22 +123,27 @@ fn one<M: Model>(
         .map_err(|e| format!("bench scene: {e}"))?;
     sim.randomize(&mut Rng::new(1), args.theta)
         .map_err(|e| format!("bench initial state: {e}"))?;
-    let parallel_size = Parallel::<f64>::storage(&cap);
-    let (mut pr, mut pi) = if threads > 1 {
-        (
+    let threads = match stepper {
+        Stepper::Serial => 0,
+        Stepper::Parallel(t) => t,
+    };
+    let cross = Parallel::<f64>::room_for(&scene, threads);
+    let parallel_size = Parallel::<f64>::storage(&cap, cross);
+    let (mut pr, mut pi) = match stepper {
+        Stepper::Serial => (Vec::new(), Vec::new()),
+        Stepper::Parallel(_) => (
             vec![0.0; parallel_size.reals],
             vec![0; parallel_size.indices],
-        )
-    } else {
-        (Vec::new(), Vec::new())
+        ),
     };
-    let mut parallel = if threads > 1 {
-        let pool = Pool::new(threads)?;
-        let par = Parallel::new(&cap, &mut pr, &mut pi, 4 * threads)
-            .map_err(|e| format!("bench parallel storage: {e}"))?;
-        Some((pool, par))
-    } else {
-        None
+    let mut parallel = match stepper {
+        Stepper::Serial => None,
+        Stepper::Parallel(t) => {
+            let pool = Pool::new(t)?;
+            let par = Parallel::new(&cap, cross, &mut pr, &mut pi, t)
+                .map_err(|e| format!("bench parallel storage: {e}"))?;
+            Some((pool, par))
+        }
     };
     let start = Instant::now();
     let mut contacts = 0u64;
@@ -128,18 +156,26 @@ fn one<M: Model>(
     }
     let secs = start.elapsed().as_secs_f64();
     let rate = scene.particles as f64 * args.steps as f64 / secs;
-    let threads = if threads > 1 {
-        format!(" ({threads} threads)")
-    } else {
-        String::new()
+    let label = match stepper {
+        Stepper::Serial => String::new(),
+        Stepper::Parallel(1) => " (parallel step, 1 thread)".to_string(),
+        Stepper::Parallel(t) => format!(" ({t} threads)"),
+    };
+    let speedup = match (stepper, serial) {
+        (Stepper::Parallel(_), Some(s)) => format!(", {:.2}x the serial step", rate / s),
+        _ => String::new(),
+    };
+    let strips = match &parallel {
+        Some((_, par)) => format!(", {} strips", par.strips()),
+        None => String::new(),
     };
     println!(
-        "{} {name}{threads}: particle-steps/s: {rate:.4e}  ({} steps in {secs:.2} s, {} rebuilds, {:.1} contacts/step, hash {:#018x})",
+        "{} {name}{label}: particle-steps/s: {rate:.4e}  ({} steps in {secs:.2} s, {} rebuilds, {:.1} contacts/step{strips}, hash {:#018x}{speedup})",
         M::NAME,
         args.steps,
         sim.clock().rebuilds,
         contacts as f64 / args.steps as f64,
         state_hash(&sim)
     );
-    Ok(())
+    Ok(rate)
 }

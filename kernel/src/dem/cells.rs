@@ -134,6 +134,7 @@ impl<R: Real> Grid<R> {
     /// Sorts the discs at `pos`, numbered from `first`, into cells by a counting sort: the
     /// members of cell c are `items[start[c]..start[c + 1]]`, in increasing order. `cell_of`
     /// (as long as `pos`) is scratch for each disc's cell.
+    #[cfg(test)]
     pub fn bin(
         &self,
         pos: &[[R; 2]],
@@ -142,13 +143,32 @@ impl<R: Real> Grid<R> {
         items: &mut [u32],
         start: &mut [u32],
     ) {
+        self.cells_of(pos, cell_of);
+        self.sort_by_cell(cell_of, pos.len(), first, items, start);
+    }
+
+    /// The cell of each position, into `cell_of` (the first part of [`bin`](Self::bin)).
+    pub fn cells_of(&self, pos: &[[R; 2]], cell_of: &mut [u32]) {
+        for (c, &p) in cell_of.iter_mut().zip(pos) {
+            *c = self.cell(p) as u32;
+        }
+    }
+
+    /// The counting sort of [`bin`](Self::bin) for the `count` discs whose cells are in
+    /// `cell_of` (cells below [`cells`](Self::cells)).
+    pub fn sort_by_cell(
+        &self,
+        cell_of: &[u32],
+        count: usize,
+        first: u32,
+        items: &mut [u32],
+        start: &mut [u32],
+    ) {
         let nc = self.cells();
         let start = &mut start[..=nc];
         start.fill(0);
-        for (c, &p) in cell_of.iter_mut().zip(pos) {
-            let cell = self.cell(p);
-            *c = cell as u32;
-            start[cell] += 1;
+        for &c in cell_of.iter().take(count) {
+            start[c as usize] += 1;
         }
         // Inclusive sums: start[c] is the end of cell c; filling backwards from the ends leaves
         // each start[c] at the beginning of cell c and the members in increasing order.
@@ -158,7 +178,7 @@ impl<R: Real> Grid<R> {
             *s = end;
         }
         start[nc] = end;
-        for (k, &c) in cell_of.iter().enumerate().take(pos.len()).rev() {
+        for (k, &c) in cell_of.iter().enumerate().take(count).rev() {
             let slot = &mut start[c as usize];
             *slot -= 1;
             items[*slot as usize] = first + k as u32;

@@ -26,8 +26,7 @@
 //! torque; the integrator then finishes all free discs in one pass over the arrays
 //! (`Update::finish_all`: zipped slices, no bounds checks, the rotational arrays in a pass of
 //! their own), storing each force as the "previous" force and zeroing the accumulators for the
-//! next step. The parallel step finishes disc by disc (`Update::finish`) with the same
-//! per-disc arithmetic, so both give the same bits. Velocity Verlet also needs its drift
+//! next step. The parallel step runs the same pass over each strip's discs. Velocity Verlet also needs its drift
 //! (`vv_drift`) before the pair loop, because the state between steps must be the physical
 //! x(t), v(t).
 
@@ -142,31 +141,6 @@ pub(crate) trait Update<R: Real>: Copy {
         self.spin(spin, t, *t_prev);
         *t_prev = t;
         *acc = R::ZERO;
-    }
-
-    /// Finishes free disc i with its total force f and torque t; returns its squared
-    /// displacement.
-    #[inline(always)]
-    fn finish<W: Images<R>, M: Model>(
-        &self,
-        i: usize,
-        f: [R; 2],
-        t: R,
-        d: &mut Discs<'_, R>,
-        wrap: &W,
-    ) -> R {
-        let moved = self.translate(
-            &mut d.pos[i],
-            &mut d.vel[i],
-            f,
-            &mut d.force[i],
-            &mut d.force_prev[i],
-            wrap,
-        );
-        if M::ROTATION {
-            self.rotate(&mut d.spin[i], t, &mut d.torque[i], &mut d.torque_prev[i]);
-        }
-        moved
     }
 
     /// Finishes the free discs 0..free with the totals in the accumulators; returns the

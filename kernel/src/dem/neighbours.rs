@@ -82,9 +82,27 @@ impl<R: Real, I: Images<R>> Search<'_, R, I> {
         start: &mut [u32],
         partner: &mut [u32],
     ) -> Result<usize, CapacityError> {
+        let free = self.free.min(pos.len());
+        start[0] = 0;
+        let count = self.build_rows(pos, cells, 0..free, &mut start[1..=free], partner)?;
+        for s in start[free + 1..=pos.len()].iter_mut() {
+            *s = count as u32;
+        }
+        Ok(count)
+    }
+
+    /// Builds the rows of free discs `rows` into `partner` from its start: `ends[k]` is the end
+    /// of row `rows.start + k` (relative to `partner`). Returns the entries written.
+    pub fn build_rows(
+        &self,
+        pos: &[[R; 2]],
+        cells: &CellLists<'_>,
+        rows: core::ops::Range<usize>,
+        ends: &mut [u32],
+        partner: &mut [u32],
+    ) -> Result<usize, CapacityError> {
         let g = self.grid;
         let cutoff2 = self.cutoff * self.cutoff;
-        let free = self.free.min(pos.len());
         let mut row = Row {
             partner,
             begin: 0,
@@ -92,8 +110,10 @@ impl<R: Real, I: Images<R>> Search<'_, R, I> {
             per_row: self.per_row,
             particle: 0,
         };
-        start[0] = 0;
-        for (i, &[xi, yi]) in pos[..free].iter().enumerate() {
+        for (end, i) in ends.iter_mut().zip(rows) {
+            let Some(&[xi, yi]) = pos.get(i) else {
+                break;
+            };
             row.begin = row.count;
             row.particle = i;
             let ry = g.row(yi) as i64;
@@ -155,10 +175,7 @@ impl<R: Real, I: Images<R>> Search<'_, R, I> {
                     }
                 }
             }
-            start[i + 1] = row.count as u32;
-        }
-        for s in start[free + 1..=pos.len()].iter_mut() {
-            *s = row.count as u32;
+            *end = row.count as u32;
         }
         Ok(row.count)
     }
@@ -173,23 +190,27 @@ pub(crate) struct ListRef<'s, R> {
 
 /// Copies the history of every pair of `old` that is also in `new` (rows are short, so a linear
 /// search of the old row is cheapest); new pairs start with zero history. The discs were
-/// reordered between the lists: new index k was old index `order[k]`.
+/// reordered between the lists: new index k was old index `order[k]`. Only the new rows `rows`
+/// are done; `new_history` holds their entries (from `new_start[rows.start]`).
 pub(crate) fn carry_history<R: Real>(
     old: &ListRef<'_, R>,
     order: &[u32],
+    rows: core::ops::Range<usize>,
     new_start: &[u32],
     new_partner: &[u32],
     new_history: &mut [R],
 ) {
-    for (i, &o) in order.iter().enumerate() {
-        let o = o as usize;
+    let base = new_start[rows.start] as usize;
+    for i in rows {
+        let o = order[i] as usize;
         let old_row = old.start[o] as usize..old.start[o + 1] as usize;
         let old_partners = &old.partner[old_row.clone()];
         let old_hist = &old.history[old_row];
         let new_row = new_start[i] as usize..new_start[i + 1] as usize;
-        for (&p, h) in new_partner[new_row.clone()]
+        let hist_row = new_row.start - base..new_row.end - base;
+        for (&p, h) in new_partner[new_row]
             .iter()
-            .zip(new_history[new_row].iter_mut())
+            .zip(new_history[hist_row].iter_mut())
         {
             let was = order[p as usize];
             *h = old_partners
@@ -199,14 +220,4 @@ pub(crate) fn carry_history<R: Real>(
                 .unwrap_or(R::ZERO);
         }
     }
-}
-
-/// Reorders the first `order.len()` entries of `a` so that new entry k is old entry `order[k]`,
-/// through `scratch` (at least as long).
-pub(crate) fn gather<T: Copy>(a: &mut [T], scratch: &mut [T], order: &[u32]) {
-    let m = order.len();
-    for (s, &o) in scratch[..m].iter_mut().zip(order) {
-        *s = a[o as usize];
-    }
-    a[..m].copy_from_slice(&scratch[..m]);
 }

@@ -62,8 +62,9 @@ pub(super) fn simulate<M: Model, L: ContactLaw<f64>>(
         }
     };
 
-    let parallel_size = Parallel::<f64>::storage(&r.capacity);
     let threads = opts.threads;
+    let cross = Parallel::<f64>::room_for(s, threads);
+    let parallel_size = Parallel::<f64>::storage(&r.capacity, cross);
     let (mut preals, mut pindices) = if threads > 1 {
         (
             vec![0.0f64; parallel_size.reals],
@@ -74,7 +75,7 @@ pub(super) fn simulate<M: Model, L: ContactLaw<f64>>(
     };
     let mut parallel = if threads > 1 {
         let pool = Pool::new(threads).map_err(|e| anyhow!(e))?;
-        let par = Parallel::new(&r.capacity, &mut preals, &mut pindices, 4 * threads)
+        let par = Parallel::new(&r.capacity, cross, &mut preals, &mut pindices, threads)
             .map_err(|e| anyhow!("parallel storage: {e}"))?;
         Some((pool, par))
     } else {

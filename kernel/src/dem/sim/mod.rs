@@ -25,8 +25,11 @@ use super::error::{InitError, SetupError, StepError};
 use super::forces::{pair_contact, sweep, Kinematics, Rows, Sweep};
 use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
-use super::neighbours::{carry_history, gather, CellLists, ListRef, Search};
-use super::parallel::{build_incoming, gathered, DiscJob, Executor, PairJob, Parallel, MAX_JOBS};
+use super::neighbours::{CellLists, ListRef, Search};
+use super::parallel::build::{build_list, carry_all, BinJob};
+use super::parallel::{
+    for_chunks, CrossJob, Crossing, Executor, InOrder, Parallel, StripJob, MAX_JOBS,
+};
 use super::scene::{Integrator, Scene};
 use super::storage::{Buffers, Capacity, CapacityError};
 use crate::rng::Rng;

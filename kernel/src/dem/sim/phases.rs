@@ -1,6 +1,6 @@
-//! The step's force computation split into jobs (module [`parallel`](crate::dem::parallel)):
-//! phase 1, the pair contacts by rows of the neighbour list; phase 2, every free disc's force
-//! gathered in the serial loop's order and finished by the integrator.
+//! The step's force computation split into strips (module [`parallel`](crate::dem::parallel)):
+//! phase 1, every strip's crossing pairs; phase 2, every strip's own pair loop and the
+//! integrator's finish of its discs. The walls' forces are then summed as in the serial step.
 
 use super::*;
 
@@ -14,44 +14,40 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         wrap_offset: R,
     ) -> Sweep<R> {
         let (n, l) = (self.n, self.clock.list as usize);
-        let pairs = self.b.row_start[l][n] as usize;
         if par.built_for != Some(self.clock.rebuilds) {
-            build_incoming(
+            let pairs = self.b.row_start[l][n] as usize;
+            par.plan(
                 &self.b.row_start[l][..=n],
                 &self.b.partner[l][..pairs],
-                par.in_start,
-                par.in_pair,
+                self.free,
             );
             par.built_for = Some(self.clock.rebuilds);
         }
+        if par.strips == 1 {
+            // One strip crosses nothing: it is the serial loop.
+            return self.run_sweep(update, wrap_offset);
+        }
         let (periodic, le) = (self.periodic_x(), self.le_images());
-        let touching = match self.scene.boundary {
-            Boundary::Walls(_) => self.pair_phase(periodic, par, exec),
-            Boundary::LeesEdwards { .. } => self.pair_phase(le, par, exec),
-        };
-        let max_d2 = match self.scene.boundary {
-            Boundary::Walls(_) => self.disc_phase(update, periodic, par, exec),
+        let out = match self.scene.boundary {
+            Boundary::Walls(_) => {
+                let crossing = self.cross_phase(periodic, par, exec);
+                self.strip_phase(periodic, periodic, update, par, exec, crossing)
+            }
             Boundary::LeesEdwards { .. } => {
                 let wrap = LeesEdwards {
                     offset: wrap_offset,
                     ..le
                 };
-                self.disc_phase(update, wrap, par, exec)
+                let crossing = self.cross_phase(le, par, exec);
+                self.strip_phase(le, wrap, update, par, exec, crossing)
             }
         };
-        let nw = self.wall_discs;
-        let start = &self.b.row_start[l][..=n];
-        for w in 0..2 {
-            let first = self.free + w * nw;
-            self.clock.walls[w].f_ex = (first..first + nw).fold(R::ZERO, |s, i| {
-                s + gathered(i, start, par.in_start, par.in_pair, par.pair_force).0[0]
-            });
-        }
-        Sweep { touching, max_d2 }
+        self.collect_wall_forces();
+        out
     }
 
-    /// Phase 1: every listed pair's contact, split into jobs by pair count.
-    fn pair_phase<I: Images<R> + Send, E: Executor>(
+    /// Phase 1: every strip's crossing pairs; returns how many touch.
+    fn cross_phase<I: Images<R> + Send, E: Executor>(
         &mut self,
         images: I,
         par: &mut Parallel<'_, R>,
@@ -62,92 +58,120 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         let b = &mut self.b;
         let start = &b.row_start[l][..=n];
         let pairs = start[n] as usize;
-        let partner = &b.partner[l][..pairs];
         let mut history: &mut [R] = if M::ROTATION {
             &mut b.history[l][..pairs]
         } else {
             &mut []
         };
-        let mut out: &mut [[R; 3]] = &mut par.pair_force[..pairs];
-        let mut jobs = heapless::Vec::<PairJob<'_, R, I, M, L>, MAX_JOBS>::new();
-        let mut row = 0;
-        for k in 1..=par.jobs {
-            let target = pairs * k / par.jobs;
-            let end = if k == par.jobs {
-                n
-            } else {
-                start
-                    .partition_point(|&s| (s as usize) < target)
-                    .clamp(row, n)
-            };
-            let (first, last) = (start[row] as usize, start[end] as usize);
-            let (h, rest) = core::mem::take(&mut history).split_at_mut(if M::ROTATION {
-                last - first
-            } else {
-                0
-            });
-            history = rest;
-            let (o, rest) = core::mem::take(&mut out).split_at_mut(last - first);
-            out = rest;
-            let job = PairJob {
+        let discs = Kinematics {
+            pos: &b.discs.pos[..n],
+            vel: &b.discs.vel[..n],
+            spin: &b.discs.spin[..rot],
+        };
+        let slots = par.slot_bound[par.strips] as usize;
+        let (mut force, mut touch) = (&mut par.cross_force[..slots], &mut par.cross_touch[..slots]);
+        let mut jobs = heapless::Vec::<CrossJob<'_, R, I, M, L>, MAX_JOBS>::new();
+        for t in 0..par.strips {
+            let (a, z) = (par.bound[t] as usize, par.bound[t + 1] as usize);
+            let entries = start[a] as usize..start[z] as usize;
+            let h = take_front::<R, M>(&mut history, entries.len());
+            let own = (par.slot_bound[t + 1] - par.slot_bound[t]) as usize;
+            let (f, f_rest) = core::mem::take(&mut force).split_at_mut(own);
+            let (c, c_rest) = core::mem::take(&mut touch).split_at_mut(own);
+            (force, touch) = (f_rest, c_rest);
+            let slot_range = par.slot_bound[t] as usize..par.slot_bound[t + 1] as usize;
+            // Cannot fail: strips <= MAX_JOBS.
+            let _ = jobs.push(CrossJob {
                 law: &self.law,
                 images,
                 dt: self.scene.dt,
-                pos: &b.discs.pos[..n],
-                vel: &b.discs.vel[..n],
-                spin: &b.discs.spin[..rot],
-                start,
-                partner,
-                rows: row..end,
-                first,
+                discs,
+                owner: &b.owner[..pairs],
+                partner: &b.partner[l][..pairs],
+                entries: &par.cross_entry[slot_range],
+                first_entry: entries.start,
                 history: h,
-                out: o,
+                force: f,
+                touch: c,
                 touching: 0,
                 model: PhantomData,
-            };
-            // Cannot fail: par.jobs <= MAX_JOBS.
-            let _ = jobs.push(job);
-            row = end;
+            });
         }
         exec.run(&mut jobs);
         jobs.iter().map(|j| j.touching).sum()
     }
 
-    /// Phase 2: every free disc's force gathered and finished, split into jobs by disc count.
-    fn disc_phase<U: Update<R> + Send, W: Images<R> + Send, E: Executor>(
+    /// Phase 2: every strip's pair loop with the crossing forces, and its discs' finish.
+    #[allow(clippy::too_many_arguments)]
+    fn strip_phase<I: Images<R> + Send, U: Update<R> + Send, E: Executor>(
         &mut self,
+        images: I,
+        wrap: I,
         update: U,
-        wrap: W,
         par: &mut Parallel<'_, R>,
         exec: &E,
-    ) -> R {
-        let (n, l, f) = (self.n, self.clock.list as usize, self.free);
+        crossing_touching: u32,
+    ) -> Sweep<R> {
+        let (n, l, free) = (self.n, self.clock.list as usize, self.free);
         let b = &mut self.b;
         let start = &b.row_start[l][..=n];
-        let mut rest = b.discs.cut(f, M::ROTATION);
-        let mut jobs = heapless::Vec::<DiscJob<'_, R, U, W, M>, MAX_JOBS>::new();
-        let mut first = 0;
-        for k in 1..=par.jobs {
-            let end = f * k / par.jobs;
-            let (chunk, tail) = rest.split(end - first, M::ROTATION);
+        let pairs = start[n] as usize;
+        let mut history: &mut [R] = if M::ROTATION {
+            &mut b.history[l][..pairs]
+        } else {
+            &mut []
+        };
+        let mut rest = b.discs.cut(n, M::ROTATION);
+        let slots = par.slot_bound[par.strips] as usize;
+        let mut jobs = heapless::Vec::<StripJob<'_, R, I, M, L, U>, MAX_JOBS>::new();
+        for t in 0..par.strips {
+            let (a, z) = (par.bound[t] as usize, par.bound[t + 1] as usize);
+            let entries = start[a] as usize..start[z] as usize;
+            let h = take_front::<R, M>(&mut history, entries.len());
+            let (discs, tail) = rest.split(z - a, M::ROTATION);
             rest = tail;
-            let job = DiscJob {
-                discs: chunk,
-                first,
-                update,
+            // Cannot fail: strips <= MAX_JOBS.
+            let _ = jobs.push(StripJob {
+                law: &self.law,
+                images,
                 wrap,
-                start,
-                in_start: par.in_start,
-                in_pair: par.in_pair,
-                pair_force: par.pair_force,
-                max_d2: R::ZERO,
+                dt: self.scene.dt,
+                first: a as u32,
+                free: free.clamp(a, z) - a,
+                discs,
+                owner: &b.owner[entries.clone()],
+                partner: &b.partner[l][entries],
+                history: h,
+                crossing: Crossing {
+                    force: &par.cross_force[..slots],
+                    touch: &par.cross_touch[..slots],
+                    incoming: &par.incoming[par.in_bound[t] as usize..par.in_bound[t + 1] as usize],
+                    outgoing: par.slot_bound[t] as usize,
+                },
+                update,
+                out: Sweep::default(),
                 model: PhantomData,
-            };
-            // Cannot fail: par.jobs <= MAX_JOBS.
-            let _ = jobs.push(job);
-            first = end;
+            });
         }
         exec.run(&mut jobs);
-        jobs.iter().fold(R::ZERO, |m, j| m.max(j.max_d2))
+        jobs.iter().fold(
+            Sweep {
+                touching: crossing_touching,
+                max_d2: R::ZERO,
+            },
+            |s, j| Sweep {
+                touching: s.touching + j.out.touching,
+                max_d2: s.max_d2.max(j.out.max_d2),
+            },
+        )
     }
+}
+
+/// Splits the histories of the next `len` entries off the front of `history` (none for models
+/// without rotation, whose history is empty).
+fn take_front<'s, R, M: Model>(history: &mut &'s mut [R], len: usize) -> &'s mut [R] {
+    let len = if M::ROTATION { len } else { 0 };
+    let (front, rest) = core::mem::take(history).split_at_mut(len);
+    *history = rest;
+    front
 }

@@ -9,6 +9,16 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     /// discs are put back in their old order and the old list stays in force: the state is
     /// unchanged.
     pub(super) fn ensure_list(&mut self) -> Result<bool, StepError> {
+        self.ensure_list_on(&InOrder, 1)
+    }
+
+    /// [`ensure_list`](Self::ensure_list) with the search and the history hand-over split into
+    /// `jobs` jobs run by `exec` (module [`parallel`](crate::dem::parallel)): the same list.
+    pub(super) fn ensure_list_on<E: Executor>(
+        &mut self,
+        exec: &E,
+        jobs: usize,
+    ) -> Result<bool, StepError> {
         let c = &self.clock;
         // Written so that a NaN displacement forces a rebuild (which then reports it).
         if c.list_valid && R::TWO * c.displacement + c.seam_drift <= self.scene.skin {
@@ -26,15 +36,35 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         let (free_items, wall_items) = b.cell_items[..n].split_at_mut(free);
         let (free_cells, wall_cells) = b.cell_of[..n].split_at_mut(free);
         let pos = &b.discs.pos[..n];
-        self.grid
-            .bin(&pos[..free], 0, free_cells, free_items, b.cell_start);
-        self.grid.bin(
-            &pos[free..],
-            free as u32,
-            wall_cells,
-            wall_items,
-            b.wall_start,
-        );
+        let grid = &self.grid;
+        for_chunks(free_cells, (exec, jobs), |first, cells| {
+            grid.cells_of(&pos[first..first + cells.len()], cells);
+        });
+        let mut bins = [
+            BinJob {
+                grid,
+                pos: &pos[..free],
+                first: 0,
+                known: true,
+                cell_of: free_cells,
+                items: free_items,
+                start: b.cell_start,
+            },
+            BinJob {
+                grid,
+                pos: &pos[free..],
+                first: free as u32,
+                known: false,
+                cell_of: wall_cells,
+                items: wall_items,
+                start: b.wall_start,
+            },
+        ];
+        if jobs > 1 {
+            exec.run(&mut bins);
+        } else {
+            InOrder.run(&mut bins);
+        }
         // The new order (new index k was old index order[k]), kept in `cell_of` for the
         // history hand-over: free discs in cell order, wall discs where they are.
         let order = &mut b.cell_of[..n];
@@ -42,7 +72,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         for (w, o) in order.iter_mut().enumerate().skip(free) {
             *o = w as u32;
         }
-        reorder::<R, M>(b, false, new, n, free);
+        reorder::<R, M, E>(b, false, new, n, free, (exec, jobs));
         let (new_start, old_start) = split_pair(&mut b.row_start, new);
         let (new_partner, old_partner) = split_pair(&mut b.partner, new);
         let pos = &b.discs.pos[..n];
@@ -53,29 +83,33 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         };
         let (grid, per_row) = (&self.grid, self.per_row);
         let built = match self.scene.boundary {
-            Boundary::Walls(_) => Search {
-                grid,
-                images: periodic,
-                seam_offset: R::ZERO,
-                cutoff,
-                free,
-                per_row,
+            Boundary::Walls(_) => {
+                let search = Search {
+                    grid,
+                    images: periodic,
+                    seam_offset: R::ZERO,
+                    cutoff,
+                    free,
+                    per_row,
+                };
+                build_list(&search, pos, &cells, new_start, new_partner, (exec, jobs))
             }
-            .build(pos, &cells, new_start, new_partner),
-            Boundary::LeesEdwards { .. } => Search {
-                grid,
-                images: le,
-                seam_offset: le.offset,
-                cutoff,
-                free,
-                per_row,
+            Boundary::LeesEdwards { .. } => {
+                let search = Search {
+                    grid,
+                    images: le,
+                    seam_offset: le.offset,
+                    cutoff,
+                    free,
+                    per_row,
+                };
+                build_list(&search, pos, &cells, new_start, new_partner, (exec, jobs))
             }
-            .build(pos, &cells, new_start, new_partner),
         };
         if let Err(e) = built {
             // Undo the reordering: gather with the inverse order.
             invert_order(b, new, n);
-            reorder::<R, M>(b, true, new, n, free);
+            reorder::<R, M, E>(b, true, new, n, free, (exec, jobs));
             return Err(StepError::Capacity(match e {
                 CapacityError::Neighbours { particle, capacity } => CapacityError::Neighbours {
                     particle: b.id.get(particle).map_or(particle, |&id| id as usize),
@@ -92,7 +126,8 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                     partner: old_partner,
                     history: old_hist,
                 };
-                carry_history(&old, &b.cell_of[..n], new_start, new_partner, new_hist);
+                let order = &b.cell_of[..n];
+                carry_all(&old, order, new_start, new_partner, new_hist, (exec, jobs));
             } else {
                 let pairs = new_start[n] as usize;
                 new_hist[..pairs].fill(R::ZERO);
@@ -111,13 +146,14 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
 /// Reorders the free discs (identity, position, velocity, previous force, spin, previous torque)
 /// so that new disc k is old disc `order[k]`, the order being in `cell_of` or, with `inverse`,
 /// in the partner list `list`. The force and torque accumulators (zero between steps) and the
-/// row starts of `list` serve as scratch.
-pub(super) fn reorder<R: Real, M: Model>(
+/// row starts of `list` serve as scratch. Each gather is split into `jobs` chunks on `exec`.
+pub(super) fn reorder<R: Real, M: Model, E: Executor>(
     b: &mut Buffers<'_, R>,
     inverse: bool,
     list: usize,
     n: usize,
     free: usize,
+    on: (&E, usize),
 ) {
     let Buffers {
         id,
@@ -142,14 +178,14 @@ pub(super) fn reorder<R: Real, M: Model>(
         &cell_of[..n]
     };
     let order = &order[..free];
-    gather(id, row_start[list], order);
-    gather(pos, force, order);
-    gather(vel, force, order);
-    gather(force_prev, force, order);
+    gather(id, row_start[list], order, on);
+    gather(pos, force, order, on);
+    gather(vel, force, order, on);
+    gather(force_prev, force, order, on);
     force[..free].fill([R::ZERO; 2]);
     if M::ROTATION {
-        gather(spin, torque, order);
-        gather(torque_prev, torque, order);
+        gather(spin, torque, order, on);
+        gather(torque_prev, torque, order, on);
         torque[..free].fill(R::ZERO);
     }
 }
@@ -168,8 +204,33 @@ pub(super) fn invert_order<R>(b: &mut Buffers<'_, R>, list: usize, n: usize) {
 /// `check_resumed`'s invariant).
 pub(super) fn fill_owners(start: &[u32], owner: &mut [u32]) {
     for (i, row) in start.windows(2).enumerate() {
-        owner[row[0] as usize..row[1] as usize].fill(i as u32);
+        // A loop, not `fill`: rows hold a few entries, and a call to memset per row cost more
+        // than the rest of the rebuild's bookkeeping together.
+        for o in &mut owner[row[0] as usize..row[1] as usize] {
+            *o = i as u32;
+        }
     }
+}
+
+/// Reorders the first `order.len()` entries of `a` so that new entry k is old entry `order[k]`,
+/// through `scratch` (at least as long), in chunks on `on`.
+fn gather<T: Copy + Send + Sync, E: Executor>(
+    a: &mut [T],
+    scratch: &mut [T],
+    order: &[u32],
+    on: (&E, usize),
+) {
+    let m = order.len();
+    let source = &*a;
+    for_chunks(&mut scratch[..m], on, |first, chunk| {
+        for (s, &o) in chunk.iter_mut().zip(&order[first..]) {
+            *s = source[o as usize];
+        }
+    });
+    let copy = &scratch[..m];
+    for_chunks(&mut a[..m], on, |first, chunk| {
+        chunk.copy_from_slice(&copy[first..first + chunk.len()]);
+    });
 }
 
 /// Borrows element `k` of a pair mutably and the other one shared.

@@ -7,7 +7,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     /// Runs the pair loop and then `update` (module [`integrate`]); the walls' F_ex are then
     /// summed from their discs, whose accumulators are cleared. Discs that move are wrapped with
     /// the seam offset `wrap_offset` (that of the new time).
-    fn run_sweep<U: Update<R>>(&mut self, update: U, wrap_offset: R) -> Sweep<R> {
+    pub(super) fn run_sweep<U: Update<R>>(&mut self, update: U, wrap_offset: R) -> Sweep<R> {
         let n = self.n;
         let l = self.clock.list as usize;
         let pairs = self.b.row_start[l][n] as usize;
@@ -36,6 +36,13 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                 sweep::<R, _, M, L, U>(law, &le, &wrap, dt, free, rows, &mut d, update)
             }
         };
+        self.collect_wall_forces();
+        out
+    }
+
+    /// Each wall's F_ex, summed from its discs' accumulators (in index order), which are then
+    /// cleared for the next step.
+    pub(super) fn collect_wall_forces(&mut self) {
         let nw = self.wall_discs;
         for w in 0..2 {
             let discs = self.free + w * nw..self.free + (w + 1) * nw;
@@ -47,7 +54,6 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                 self.b.discs.torque[discs].fill(R::ZERO);
             }
         }
-        out
     }
 
     /// The seam offset after this step.
@@ -94,7 +100,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
 
     /// Thesis scheme (2.39)-(2.40): forces at t, then velocities and positions.
     fn step_ab2<G: Engine<R, M, L>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
-        let rebuilt = self.ensure_list()?;
+        let rebuilt = engine.ensure_list(self)?;
         let (dt, m, i) = (self.scene.dt, self.scene.mass, self.scene.inertia);
         let first = !self.clock.forces_valid;
         let half_dt = dt * R::HALF;
@@ -133,7 +139,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     fn step_vv<G: Engine<R, M, L>>(&mut self, engine: &mut G) -> Result<StepReport, StepError> {
         let mut rebuilt = false;
         if !self.clock.forces_valid {
-            rebuilt |= self.ensure_list()?;
+            rebuilt |= engine.ensure_list(self)?;
             let offset = self.clock.seam_offset;
             engine.sweep(self, StoreForce, offset);
             self.clock.forces_valid = true;
@@ -165,7 +171,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
             wall_move = wall_move.max(dx.abs());
         }
         self.finish_step(max_d2.sqrt().max(wall_move));
-        rebuilt |= self.ensure_list()?;
+        rebuilt |= engine.ensure_list(self)?;
         let scheme = VerletCorrect {
             c: half_dt / m,
             ci: half_dt / inertia,
@@ -197,8 +203,10 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
     }
 }
 
-/// How a step computes its forces: the serial loop, or the two parallel phases.
+/// How a step rebuilds its list and computes its forces: serially, or split into jobs.
 trait Engine<R: Real, M: Model, L: ContactLaw<R>> {
+    fn ensure_list(&mut self, sim: &mut Sim<'_, R, M, L>) -> Result<bool, StepError>;
+
     fn sweep<U: Update<R> + Send>(
         &mut self,
         sim: &mut Sim<'_, R, M, L>,
@@ -210,6 +218,10 @@ trait Engine<R: Real, M: Model, L: ContactLaw<R>> {
 struct SerialEngine;
 
 impl<R: Real, M: Model, L: ContactLaw<R>> Engine<R, M, L> for SerialEngine {
+    fn ensure_list(&mut self, sim: &mut Sim<'_, R, M, L>) -> Result<bool, StepError> {
+        sim.ensure_list()
+    }
+
     fn sweep<U: Update<R> + Send>(
         &mut self,
         sim: &mut Sim<'_, R, M, L>,
@@ -228,6 +240,10 @@ struct ParallelEngine<'p, 'a, R, E> {
 impl<R: Real, M: Model, L: ContactLaw<R>, E: Executor> Engine<R, M, L>
     for ParallelEngine<'_, '_, R, E>
 {
+    fn ensure_list(&mut self, sim: &mut Sim<'_, R, M, L>) -> Result<bool, StepError> {
+        sim.ensure_list_on(self.exec, self.par.jobs)
+    }
+
     fn sweep<U: Update<R> + Send>(
         &mut self,
         sim: &mut Sim<'_, R, M, L>,
