@@ -100,7 +100,7 @@ bench_lammps() {
         exit 1
     }
     t1="$(date +%s.%N)"
-    lammps_wall="$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.2f", b - a}')"
+    lammps_wall="$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.3f", b - a}')"
     local last
     last="$(grep -E "^Loop time of .* for $steps steps" "$dir/out" | tail -1)"
     if [ -z "$last" ]; then
@@ -137,4 +137,44 @@ bench_ratio() {
     else
         echo "$1: not available (needs both rates)"
     fi
+}
+
+# bench_granshear_run LABEL [granshear run ARGUMENTS...]: `granshear run ARGUMENTS --no-plots`,
+# its output in $work/LABEL.out, .err; prints its closing line. Sets gs_steps (steps run),
+# gs_rate (the run's own particle-steps/s: its stepping loop with the output it writes, without
+# the setup), gs_wall (the whole process, s), gs_wall_rate (5000 * gs_steps / gs_wall) and
+# gs_start (the step it resumed from; 0 for a new run).
+bench_granshear_run() {
+    local label="$1"
+    shift
+    local t0 t1 done
+    t0="$(date +%s.%N)"
+    "$gs" run "$@" --no-plots >"$work/$label.out" 2>"$work/$label.err" || {
+        echo "granshear ($label) failed: $gs run $* --no-plots" >&2
+        tail -5 "$work/$label.err" >&2
+        exit 1
+    }
+    t1="$(date +%s.%N)"
+    gs_wall="$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.3f", b - a}')"
+    done="$(grep -E '^done: [0-9]+ steps' "$work/$label.err" | tail -1)"
+    if [ -z "$done" ]; then
+        echo "granshear ($label): no 'done: N steps ... (R particle-steps/s)' line" >&2
+        exit 1
+    fi
+    gs_steps="$(awk '{print $2}' <<<"$done")"
+    gs_rate="$(grep -Eo '\([0-9.eE+-]+ particle-steps/s\)' <<<"$done" | tr -d '(' | awk '{print $1}')"
+    gs_wall_rate="$(awk -v n="$particles" -v s="$gs_steps" -v t="$gs_wall" \
+        'BEGIN {printf "%.4e", n * s / t}')"
+    gs_start="$(grep -Eo '^resuming .*\(step [0-9]+\)' "$work/$label.err" |
+        grep -Eo '[0-9]+\)$' | tr -d ')' || true)"
+    gs_start="${gs_start:-0}"
+    echo "granshear ($label): $done; wall $gs_wall s"
+}
+
+# bench_row NAME STEPS WALL RATE_WALL RATE_LOOP: one row of a results table ("-": none).
+bench_row() {
+    local r4 r5
+    r4="$(awk -v r="$4" 'BEGIN {if (r + 0 > 0) printf "%.4e", r; else printf "%s", r}')"
+    r5="$(awk -v r="$5" 'BEGIN {if (r + 0 > 0) printf "%.4e", r; else printf "%s", r}')"
+    printf "%-36s %9s %10s %17s %17s\n" "$1" "$2" "$3" "$r4" "$r5"
 }
