@@ -32,17 +32,9 @@ usage() {
 [ $# -le 2 ] || usage
 cluster_time="${1:-3000}"
 steps="${2:-20000}"
-[[ "$cluster_time" =~ ^[0-9]+(\.[0-9]+)?$ ]] || usage
-awk -v t="$cluster_time" 'BEGIN {exit !(t > 0)}' || usage
-case "$steps" in '' | *[!0-9]* | 0) usage ;; esac
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/.." && pwd)"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 # shellcheck source=bench/lib.sh
-. "$here/lib.sh"
-out="${OUT:-$work/runs}"
-mkdir -p "$out"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+bench_is_time "$cluster_time" && bench_is_count "$steps" || usage
 
 bench_machine
 bench_granshear_init

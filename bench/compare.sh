@@ -27,15 +27,9 @@ usage() {
 }
 [ $# -le 1 ] || usage
 steps="${1:-20000}"
-case "$steps" in
-    '' | *[!0-9]* | 0) usage ;;
-esac
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/.." && pwd)"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 # shellcheck source=bench/lib.sh
-. "$here/lib.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+bench_is_count "$steps" || usage
 
 bench_machine
 bench_granshear_init

@@ -1,8 +1,9 @@
 # bench/lib.sh: what bench/compare.sh, bench/thesis_run.sh and bench/clustered.sh share. Sourced,
-# not run: the caller sets `here` (bench/), `root` (the repository) and `work` (a temporary
-# folder it removes on exit) first.
+# not run: sets `here` (bench/), `root` (the repository), `work` (a temporary folder, removed
+# when the script exits) and `out` (OUT=<dir>, else $work/runs: the run folders a script keeps).
 #
 # Environment read here:
+#   OUT=<dir>           keep the run folders there (see above)
 #   GRANSHEAR=<binary>  the granshear to time (default: the workspace's release build, built
 #                       first with `cargo build --release -q -p granshear` so that no timing
 #                       includes compiling)
@@ -11,7 +12,21 @@
 #                       Open MPI gets --oversubscribe (it may count fewer slots than cores in a
 #                       container) and, as root, --allow-run-as-root.
 
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/.." && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+out="${OUT:-$work/runs}"
+mkdir -p "$out"
 particles=5000
+
+# bench_is_time X: X is a positive decimal number. bench_is_count X: a positive integer.
+bench_is_time() {
+    [[ "$1" =~ ^[0-9]+(\.[0-9]+)?$ ]] && awk -v t="$1" 'BEGIN {exit !(t > 0)}'
+}
+bench_is_count() {
+    [[ "$1" =~ ^[0-9]+$ ]] && [ "$1" -gt 0 ]
+}
 
 # dt = t_c/50 with t_c = pi/sqrt(k_n/m_eff - (eta_n/(2 m_eff))^2) = pi/sqrt(6000 - 9), m_eff = 1/2:
 # the scene's dt_over_tc = 0.02 and in.shear's `timestep $(v_tc/50.0)`.

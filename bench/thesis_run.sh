@@ -28,18 +28,11 @@ usage() {
 }
 [ $# -le 1 ] || usage
 time_units="${1:-1500}"
-[[ "$time_units" =~ ^[0-9]+(\.[0-9]+)?$ ]] || usage
-awk -v t="$time_units" 'BEGIN {exit !(t > 0)}' || usage
 one_core="${ONE_CORE:-1}"
 case "$one_core" in 0 | 1) ;; *) echo "ONE_CORE must be 0 or 1" >&2; exit 2 ;; esac
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/.." && pwd)"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 # shellcheck source=bench/lib.sh
-. "$here/lib.sh"
-out="${OUT:-$work/runs}"
-mkdir -p "$out"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+bench_is_time "$time_units" || usage
 scene="$root/scenes/thesis-shear.toml"
 steps="$(awk -v t="$time_units" -v dt="$dt" 'BEGIN {printf "%d", t / dt + 0.5}')"
 
