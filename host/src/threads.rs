@@ -32,6 +32,45 @@ use granshear_kernel::dem::{Executor, Job};
 /// How long a worker spins without work before it parks.
 pub const SPIN: Duration = Duration::from_micros(200);
 
+/// Free discs from which `granshear run` uses all cores unless told (`--threads` not given):
+/// below it the two hand-outs per step cost more than half a step saves (measured with
+/// `granshear bench --side S --threads 2`, docs/PERFORMANCE.md).
+pub const PARALLEL_FROM: usize = 2000;
+
+/// Parses `--threads`: `auto` or 0 for all cores, N for N threads in all (1 to 64).
+pub fn parse(s: &str) -> Result<usize, String> {
+    let s = s.trim();
+    if s.eq_ignore_ascii_case("auto") {
+        return Ok(0);
+    }
+    match s.parse::<usize>() {
+        Ok(n) if n <= granshear_kernel::dem::parallel::MAX_JOBS => Ok(n),
+        Ok(n) => Err(format!(
+            "{n} threads is more than the parallel step splits into (at most {})",
+            granshear_kernel::dem::parallel::MAX_JOBS
+        )),
+        Err(_) => Err(format!(
+            "{s:?} is not a thread count: give auto (or 0) for all cores, or a number"
+        )),
+    }
+}
+
+/// The threads for a run of `discs` free discs when `--threads` was not given: all cores from
+/// [`PARALLEL_FROM`] discs on (when there is more than one), else 1. Prints the choice.
+pub fn for_scene(discs: usize) -> anyhow::Result<usize> {
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let threads = if discs >= PARALLEL_FROM { cores } else { 1 };
+    let why = if cores == 1 {
+        "one core".to_string()
+    } else if threads == 1 {
+        format!("{discs} discs, fewer than {PARALLEL_FROM}: the serial step is faster")
+    } else {
+        format!("{discs} discs, at least {PARALLEL_FROM}: the parallel step on all cores")
+    };
+    eprintln!("threads: {threads} ({why}; --threads N to choose)");
+    Ok(threads)
+}
+
 /// The number of threads `--threads n` asks for: `n`, or all cores for 0. Warns (on stderr)
 /// when `n` exceeds the cores: spinning workers then take turns on a core and every step waits
 /// for the slowest.

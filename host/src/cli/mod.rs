@@ -170,7 +170,7 @@ mod tests {
             Some(Command::Run(a)) => {
                 assert_eq!(a.time, Some(5.0));
                 assert_eq!(a.seed, Some(9));
-                assert!(a.force && a.threads == 1);
+                assert!(a.force && a.threads.is_none());
             }
             other => panic!("{other:?}"),
         }
@@ -179,5 +179,17 @@ mod tests {
             Cli::try_parse_from(["granshear", "run", "s.toml", "--time", "5", "--steps", "9"])
                 .is_err()
         );
+    }
+
+    #[test]
+    fn threads_take_auto_zero_or_a_count_and_refuse_the_rest() {
+        use crate::threads::parse;
+        assert_eq!(parse("auto"), Ok(0));
+        assert_eq!(parse("AUTO"), Ok(0));
+        assert_eq!(parse("0"), Ok(0));
+        assert_eq!(parse("3"), Ok(3));
+        assert!(parse("65").unwrap_err().contains("at most 64"));
+        assert!(parse("two").unwrap_err().contains("not a thread count"));
+        assert!(parse("-1").is_err());
     }
 }

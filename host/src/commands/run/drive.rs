@@ -62,7 +62,10 @@ pub(super) fn simulate<M: Model, L: ContactLaw<f64>>(
         }
     };
 
-    let threads = opts.threads;
+    let threads = match opts.threads {
+        Some(t) => t,
+        None => crate::threads::for_scene(s.particles)?,
+    };
     let cross = Parallel::<f64>::room_for(s, threads);
     let parallel_size = Parallel::<f64>::storage(&r.capacity, cross);
     let (mut preals, mut pindices) = if threads > 1 {

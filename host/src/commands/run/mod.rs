@@ -103,11 +103,12 @@ pub struct RunArgs {
     /// run would not write again, such as old snapshots).
     #[arg(long)]
     pub force: bool,
-    /// Force-computation threads (0 = all cores). 1 runs the kernel's serial step; more run
-    /// its parallel step on a thread pool. The results are bit-identical for any number (the
-    /// same forces summed in the same order), so this changes only the speed.
-    #[arg(long, value_name = "N", default_value_t = 1)]
-    pub threads: usize,
+    /// Threads: auto (or 0) for all cores, N for N in all. 1 runs the kernel's serial step;
+    /// more run its parallel step. Without the option: all cores from 2,000 discs on, else 1
+    /// (printed). The results are bit-identical for any number (the same forces summed in the
+    /// same order), so this changes only the speed.
+    #[arg(long, value_name = "N", value_parser = crate::threads::parse)]
+    pub threads: Option<usize>,
     /// Skip the plots at the end (make them later with `granshear plot DIR`).
     #[arg(long)]
     pub no_plots: bool,
@@ -174,8 +175,8 @@ impl Schedule {
 pub struct Options {
     /// Overwrite an earlier run's results.
     pub force: bool,
-    /// Force-computation threads (>= 1).
-    pub threads: usize,
+    /// Force-computation threads (>= 1; None: chosen by the scene's size).
+    pub threads: Option<usize>,
     /// Draw the plots at the end.
     pub plots: bool,
     /// When to write checkpoints.
@@ -199,7 +200,7 @@ pub struct Summary {
 pub fn run(args: &RunArgs) -> Result<Summary> {
     let opts = Options {
         force: args.force,
-        threads: crate::threads::count(args.threads)?,
+        threads: args.threads.map(crate::threads::count).transpose()?,
         plots: !args.no_plots,
         checkpoints: Schedule::from_args(args)?,
     };
@@ -272,7 +273,7 @@ pub fn execute(
 ) -> Result<Summary> {
     let opts = Options {
         force,
-        threads,
+        threads: Some(threads),
         plots,
         checkpoints: Schedule::default(),
     };

@@ -358,7 +358,7 @@ fn checkpoints_do_not_change_the_results() {
         let out = tmp(&format!("schedule{}", every_time.is_some()));
         let opts = Options {
             force: false,
-            threads: 1,
+            threads: Some(1),
             plots: false,
             checkpoints: Schedule {
                 every_time,

@@ -100,8 +100,8 @@ pub struct Common {
     /// Output directory (created if missing).
     #[arg(long, default_value = "out/stability")]
     pub out: PathBuf,
-    /// Worker threads for maps (0: all available cores).
-    #[arg(long, default_value_t = 0)]
+    /// Worker threads for maps: auto (or 0) for all cores, N for N.
+    #[arg(long, default_value_t = 0, value_parser = crate::threads::parse)]
     pub threads: usize,
     /// Overwrite existing result files in --out.
     #[arg(long)]
