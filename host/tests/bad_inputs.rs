@@ -179,7 +179,7 @@ const ROWS: &[(&str, &str, &str)] = &[
         "",
         "invalid value 'rk4' for '--integrator",
     ),
-    ("bench --side 1e6", "", "at most 2000"),
+    ("bench --side 1e6", "", "at most 10000"),
 ];
 
 const SMALL: &str =
