@@ -30,14 +30,14 @@ fn golden_hash(case: Case) -> u64 {
 /// temperature 1, 2,000 steps of t_c/50.
 #[test]
 fn frictional_ab2_walls() {
-    assert_eq!(golden_hash(Case::FrictionalAb2Walls), 0x6f4d_3f1f_86ea_9396);
+    assert_eq!(golden_hash(Case::FrictionalAb2Walls), 0x20db_8d11_81ac_029d);
 }
 
 #[test]
 fn frictional_vv_lees_edwards() {
     assert_eq!(
         golden_hash(Case::FrictionalVvLeesEdwards),
-        0xcb57_46fa_9ec1_7b1c
+        0x5a7f_95c4_016f_37c8
     );
 }
 

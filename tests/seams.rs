@@ -114,3 +114,30 @@ fn contact_across_the_lees_edwards_seam_matches_the_middle() {
     let middle = trajectory(&scene, (5.0, 0.5), d, 0.0);
     assert_same(&seam, &middle);
 }
+
+/// A touching pair whose storage order flips at a rebuild (the upper disc crosses the periodic
+/// y seam into the lowest row of cells while the lower one is still in the highest: the cell
+/// order puts the upper disc first after the rebuild) keeps its tangential history: the
+/// collision, drifting up at 5 through the seam, is the same collision drifting in the middle.
+#[test]
+fn a_contact_whose_order_flips_at_a_rebuild_keeps_its_history() {
+    let scene = periodic_box(20.0, 2);
+    let d = (0.3, 1.02);
+    let drift = 5.0;
+    let run = |a: (f64, f64)| {
+        let mut st = storage_for::<Frictional>(&scene, 8);
+        let mut sim =
+            Sim::<f64, Frictional>::new(&scene, &st.cap, &mut st.reals, &mut st.indices).unwrap();
+        sim.set_particle(0, a, (0.1, -0.8 + drift), 3.0);
+        sim.set_particle(1, (a.0 - d.0, a.1 - d.1), (-0.2, 0.4 + drift), -1.0);
+        (0..200)
+            .map(|_| {
+                sim.step().unwrap();
+                relative(&sim, 0.0)
+            })
+            .collect::<Vec<_>>()
+    };
+    let seam = run((5.0, 10.0 - 0.3));
+    let middle = run((5.0, 0.0));
+    assert_same(&seam, &middle);
+}

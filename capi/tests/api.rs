@@ -70,7 +70,7 @@ fn the_golden_scene_gives_the_golden_hash() {
     // SAFETY: a live handle, used by this thread only, freed once at the end.
     unsafe {
         assert_eq!(gs_step(sim, 2000), OK);
-        assert_eq!(gs_state_hash(sim), 0x6f4d_3f1f_86ea_9396);
+        assert_eq!(gs_state_hash(sim), 0x20db_8d11_81ac_029d);
         let t = gs_time(sim);
         let dt = Scene::<f64>::thesis().dt;
         assert!((t - 2000.0 * dt).abs() < 1e-9, "time {t}");

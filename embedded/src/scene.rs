@@ -70,9 +70,9 @@ impl Case {
 pub const PINNED: [(Case, u64, u64, u64); 2] = [
     (
         Case::WallsAb2,
-        0x90ee_c5cb_eea7_81fa,
-        0x1f60_2160_7b6f_91de,
-        0x1f60_2160_7b6f_91de,
+        0xc4f4_3f1e_a7d2_2b0e,
+        0x8f1d_e748_6d51_5e0d,
+        0x8f1d_e748_6d51_5e0d,
     ),
     (
         Case::LeesEdwardsVv,

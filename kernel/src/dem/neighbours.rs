@@ -190,8 +190,11 @@ pub(crate) struct ListRef<'s, R> {
 
 /// Copies the history of every pair of `old` that is also in `new` (rows are short, so a linear
 /// search of the old row is cheapest); new pairs start with zero history. The discs were
-/// reordered between the lists: new index k was old index `order[k]`. Only the new rows `rows`
-/// are done; `new_history` holds their entries (from `new_start[rows.start]`).
+/// reordered between the lists: new index k was old index `order[k]`, so a pair (i, j) of the
+/// new list was listed in the old row of whichever of the two came first in the old order (the
+/// reorder can swap them: a disc that crosses into a lower row of cells, across the periodic
+/// seam, comes before its partner afterwards). Only the new rows `rows` are done; `new_history`
+/// holds their entries (from `new_start[rows.start]`).
 pub(crate) fn carry_history<R: Real>(
     old: &ListRef<'_, R>,
     order: &[u32],
@@ -201,11 +204,15 @@ pub(crate) fn carry_history<R: Real>(
     new_history: &mut [R],
 ) {
     let base = new_start[rows.start] as usize;
+    let old_history = |owner: u32, partner: u32| {
+        let row = old.start[owner as usize] as usize..old.start[owner as usize + 1] as usize;
+        old.partner[row.clone()]
+            .iter()
+            .position(|&q| q == partner)
+            .and_then(|k| old.history.get(row.start + k).copied())
+    };
     for i in rows {
-        let o = order[i] as usize;
-        let old_row = old.start[o] as usize..old.start[o + 1] as usize;
-        let old_partners = &old.partner[old_row.clone()];
-        let old_hist = &old.history[old_row];
+        let o = order[i];
         let new_row = new_start[i] as usize..new_start[i + 1] as usize;
         let hist_row = new_row.start - base..new_row.end - base;
         for (&p, h) in new_partner[new_row]
@@ -213,11 +220,8 @@ pub(crate) fn carry_history<R: Real>(
             .zip(new_history[hist_row].iter_mut())
         {
             let was = order[p as usize];
-            *h = old_partners
-                .iter()
-                .position(|&q| q == was)
-                .and_then(|k| old_hist.get(k).copied())
-                .unwrap_or(R::ZERO);
+            let (first, second) = if o < was { (o, was) } else { (was, o) };
+            *h = old_history(first, second).unwrap_or(R::ZERO);
         }
     }
 }
