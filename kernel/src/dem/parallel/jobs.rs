@@ -7,7 +7,7 @@ use super::Job;
 use crate::dem::boundary::Images;
 use crate::dem::contact::ContactLaw;
 use crate::dem::forces::{pair_contact, Kinematics, Sweep};
-use crate::dem::integrate::{Discs, Update};
+use crate::dem::integrate::{vv_drift, Discs, Update};
 use crate::dem::model::Model;
 use crate::Real;
 
@@ -179,5 +179,23 @@ impl<R: Real, I: Images<R> + Send, M: Model, L: ContactLaw<R>, U: Update<R> + Se
         }
         out.max_d2 = self.update.finish_all::<I, M>(d, self.free, &self.wrap);
         self.out = out;
+    }
+}
+
+/// Velocity Verlet's drift (`integrate::vv_drift`) of one strip's free discs.
+pub(crate) struct DriftJob<'s, R, W, M> {
+    pub discs: Discs<'s, R>,
+    pub free: usize,
+    /// (dt, dt/m, dt/I).
+    pub coefficients: (R, R, R),
+    pub wrap: W,
+    pub max_d2: R,
+    pub model: PhantomData<M>,
+}
+
+impl<R: Real, W: Images<R> + Send, M: Model> Job for DriftJob<'_, R, W, M> {
+    fn run(&mut self) {
+        self.max_d2 =
+            vv_drift::<R, W, M>(&mut self.discs, self.free, self.coefficients, &self.wrap);
     }
 }

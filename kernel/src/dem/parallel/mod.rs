@@ -25,7 +25,8 @@
 //! if the crossing pairs exceed the capacity given for them, fewer strips are used (down to one,
 //! which has none).
 //!
-//! The neighbour-list rebuild is split the same way (module `build`): each job searches the
+//! Velocity Verlet's drift before the pair loop is split by the same strips. The neighbour-list
+//! rebuild is split the same way (module `build`): each job searches the
 //! neighbours of a range of discs into that range's own part of the partner array (a row never
 //! exceeds its capacity, so ranges cannot collide), the parts are then moved together in order,
 //! and the tangential histories are carried over row range by row range; the cell of each disc
@@ -37,7 +38,7 @@ mod jobs;
 mod plan;
 
 pub(crate) use chunks::for_chunks;
-pub(crate) use jobs::{CrossJob, Crossing, StripJob};
+pub(crate) use jobs::{CrossJob, Crossing, DriftJob, StripJob};
 
 use super::contact::ContactLaw;
 use super::scene::Scene;

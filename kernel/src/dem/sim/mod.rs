@@ -28,7 +28,7 @@ use super::model::Model;
 use super::neighbours::{CellLists, ListRef, Search};
 use super::parallel::build::{build_list, carry_all, BinJob};
 use super::parallel::{
-    for_chunks, CrossJob, Crossing, Executor, InOrder, Parallel, StripJob, MAX_JOBS,
+    for_chunks, CrossJob, Crossing, DriftJob, Executor, InOrder, Parallel, StripJob, MAX_JOBS,
 };
 use super::scene::{Integrator, Scene};
 use super::storage::{Buffers, Capacity, CapacityError};

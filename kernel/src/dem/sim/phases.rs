@@ -46,6 +46,49 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         out
     }
 
+    /// Velocity Verlet's drift of the free discs split by the current strips (evenly before the
+    /// first split): the same arithmetic per disc as the serial drift, and the same largest
+    /// squared displacement.
+    pub(super) fn parallel_drift<W: Images<R> + Send, E: Executor>(
+        &mut self,
+        par: &Parallel<'_, R>,
+        exec: &E,
+        coefficients: (R, R, R),
+        wrap: W,
+    ) -> R {
+        let free = self.free;
+        let strips = if par.built_for.is_some() {
+            par.strips
+        } else {
+            par.jobs
+        };
+        let mut rest = self.b.discs.cut(free, M::ROTATION);
+        let mut jobs = heapless::Vec::<DriftJob<'_, R, W, M>, MAX_JOBS>::new();
+        let mut a = 0;
+        for t in 0..strips {
+            let z = if par.built_for.is_some() {
+                (par.bound[t + 1] as usize).min(free)
+            } else {
+                free * (t + 1) / strips
+            };
+            let z = if t + 1 == strips { free } else { z.max(a) };
+            let (discs, tail) = rest.split(z - a, M::ROTATION);
+            rest = tail;
+            // Cannot fail: strips <= MAX_JOBS.
+            let _ = jobs.push(DriftJob {
+                discs,
+                free: z - a,
+                coefficients,
+                wrap,
+                max_d2: R::ZERO,
+                model: PhantomData,
+            });
+            a = z;
+        }
+        exec.run(&mut jobs);
+        jobs.iter().fold(R::ZERO, |m, j| m.max(j.max_d2))
+    }
+
     /// Phase 1: every strip's crossing pairs; returns how many touch.
     fn cross_phase<I: Images<R> + Send, E: Executor>(
         &mut self,

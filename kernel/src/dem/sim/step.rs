@@ -146,22 +146,15 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         }
         let (dt, m, inertia) = (self.scene.dt, self.scene.mass, self.scene.inertia);
         let half_dt = dt * R::HALF;
-        let n = self.n;
         let wrap_le = LeesEdwards {
             offset: self.next_seam_offset(),
             ..self.le_images()
         };
         let periodic = self.periodic_x();
-        let b = &mut self.b;
-        let mut d = b.discs.cut(n, M::ROTATION);
         let coefficients = (dt, dt / m, dt / inertia);
         let max_d2 = match self.scene.boundary {
-            Boundary::Walls(_) => {
-                integrate::vv_drift::<R, _, M>(&mut d, self.free, coefficients, &periodic)
-            }
-            Boundary::LeesEdwards { .. } => {
-                integrate::vv_drift::<R, _, M>(&mut d, self.free, coefficients, &wrap_le)
-            }
+            Boundary::Walls(_) => engine.drift(self, coefficients, periodic),
+            Boundary::LeesEdwards { .. } => engine.drift(self, coefficients, wrap_le),
         };
         let mut a_old = [R::ZERO; 2];
         let mut wall_move = R::ZERO;
@@ -207,6 +200,14 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
 trait Engine<R: Real, M: Model, L: ContactLaw<R>> {
     fn ensure_list(&mut self, sim: &mut Sim<'_, R, M, L>) -> Result<bool, StepError>;
 
+    /// Velocity Verlet's drift of the free discs; returns the largest squared displacement.
+    fn drift<W: Images<R> + Send>(
+        &mut self,
+        sim: &mut Sim<'_, R, M, L>,
+        coefficients: (R, R, R),
+        wrap: W,
+    ) -> R;
+
     fn sweep<U: Update<R> + Send>(
         &mut self,
         sim: &mut Sim<'_, R, M, L>,
@@ -220,6 +221,17 @@ struct SerialEngine;
 impl<R: Real, M: Model, L: ContactLaw<R>> Engine<R, M, L> for SerialEngine {
     fn ensure_list(&mut self, sim: &mut Sim<'_, R, M, L>) -> Result<bool, StepError> {
         sim.ensure_list()
+    }
+
+    fn drift<W: Images<R> + Send>(
+        &mut self,
+        sim: &mut Sim<'_, R, M, L>,
+        coefficients: (R, R, R),
+        wrap: W,
+    ) -> R {
+        let (n, free) = (sim.n, sim.free);
+        let mut d = sim.b.discs.cut(n, M::ROTATION);
+        integrate::vv_drift::<R, W, M>(&mut d, free, coefficients, &wrap)
     }
 
     fn sweep<U: Update<R> + Send>(
@@ -242,6 +254,15 @@ impl<R: Real, M: Model, L: ContactLaw<R>, E: Executor> Engine<R, M, L>
 {
     fn ensure_list(&mut self, sim: &mut Sim<'_, R, M, L>) -> Result<bool, StepError> {
         sim.ensure_list_on(self.exec, self.par.jobs)
+    }
+
+    fn drift<W: Images<R> + Send>(
+        &mut self,
+        sim: &mut Sim<'_, R, M, L>,
+        coefficients: (R, R, R),
+        wrap: W,
+    ) -> R {
+        sim.parallel_drift(self.par, self.exec, coefficients, wrap)
     }
 
     fn sweep<U: Update<R> + Send>(
