@@ -11,8 +11,8 @@ use crate::dem::integrate::{vv_drift, Discs, Update};
 use crate::dem::model::Model;
 use crate::Real;
 
-/// Phase 1: the crossing pairs of one strip, whose entries are `entries` (in list order); the
-/// strip's list entries begin at `first_entry` and `history` holds theirs.
+/// Phase 1: a run of crossing pairs, whose entries are `entries` (in list order); `history`
+/// holds the histories of the list entries from `first_entry` on, which include them.
 ///
 /// Jobs sit side by side in an array and run on different cores: each is aligned to its own
 /// cache lines (128 bytes: a line and its prefetched pair), so one job's writes to itself do not

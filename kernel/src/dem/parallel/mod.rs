@@ -9,8 +9,9 @@
 //! is *internal* if j lies in i's strip and *crossing* if j lies in a later strip (the wall
 //! discs, stored last, belong to the last strip). A step is then two phases:
 //!
-//! 1. crossing jobs (module `jobs`): each strip's crossing pairs, their forces into a small
-//!    array (few pairs: those within a cutoff of a strip boundary, and the lower wall's);
+//! 1. crossing jobs (module `jobs`): the crossing pairs, shared evenly among the jobs, their
+//!    forces into a small array (few pairs: those within a cutoff of a strip boundary, and the
+//!    lower wall's; more where a boundary runs through a dense cluster);
 //! 2. strip jobs: each strip's discs start from zero with the crossing forces they receive (in
 //!    list order), then the serial pair loop runs over the strip's rows (internal pairs computed,
 //!    crossing ones taken from phase 1), then the integrator finishes the strip's discs.

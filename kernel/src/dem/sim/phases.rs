@@ -89,7 +89,8 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         jobs.iter().fold(R::ZERO, |m, j| m.max(j.max_d2))
     }
 
-    /// Phase 1: every strip's crossing pairs; returns how many touch.
+    /// Phase 1: every strip's crossing pairs, shared evenly among the jobs; returns how many
+    /// touch.
     fn cross_phase<I: Images<R> + Send, E: Executor>(
         &mut self,
         images: I,
@@ -114,15 +115,23 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         let slots = par.slot_bound[par.strips] as usize;
         let (mut force, mut touch) = (&mut par.cross_force[..slots], &mut par.cross_touch[..slots]);
         let mut jobs = heapless::Vec::<CrossJob<'_, R, I, M, L>, MAX_JOBS>::new();
-        for t in 0..par.strips {
-            let (a, z) = (par.bound[t] as usize, par.bound[t + 1] as usize);
-            let entries = start[a] as usize..start[z] as usize;
-            let h = take_front::<R, M>(&mut history, entries.len());
-            let own = (par.slot_bound[t + 1] - par.slot_bound[t]) as usize;
-            let (f, f_rest) = core::mem::take(&mut force).split_at_mut(own);
-            let (c, c_rest) = core::mem::take(&mut touch).split_at_mut(own);
+        // The crossing pairs are shared out evenly, not by strip: all of a boundary's pairs
+        // belong to the strip below it, and through a dense cluster they are many. The slots are
+        // in list order, so a run of slots is a range of entries and of their histories.
+        let mut first_entry = 0;
+        for k in 0..par.strips {
+            let slot_range = slots * k / par.strips..slots * (k + 1) / par.strips;
+            let end_entry = if k + 1 == par.strips {
+                pairs
+            } else {
+                par.cross_entry
+                    .get(slot_range.end)
+                    .map_or(pairs, |&p| (p as usize).clamp(first_entry, pairs))
+            };
+            let h = take_front::<R, M>(&mut history, end_entry - first_entry);
+            let (f, f_rest) = core::mem::take(&mut force).split_at_mut(slot_range.len());
+            let (c, c_rest) = core::mem::take(&mut touch).split_at_mut(slot_range.len());
             (force, touch) = (f_rest, c_rest);
-            let slot_range = par.slot_bound[t] as usize..par.slot_bound[t + 1] as usize;
             // Cannot fail: strips <= MAX_JOBS.
             let _ = jobs.push(CrossJob {
                 law: &self.law,
@@ -132,13 +141,14 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                 owner: &b.owner[..pairs],
                 partner: &b.partner[l][..pairs],
                 entries: &par.cross_entry[slot_range],
-                first_entry: entries.start,
+                first_entry,
                 history: h,
                 force: f,
                 touch: c,
                 touching: 0,
                 model: PhantomData,
             });
+            first_entry = end_entry;
         }
         exec.run(&mut jobs);
         jobs.iter().map(|j| j.touching).sum()
