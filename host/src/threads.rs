@@ -10,8 +10,10 @@
 //! (parking them after [`SPIN`] without work), and the calling thread takes jobs too.
 //!
 //! Protocol: the caller writes the round's job table, then publishes the round number in one
-//! atomic word; each thread runs a fixed share of the jobs and counts them done; the caller
-//! returns when all are. The share is fixed (thread w of T runs the jobs k with
+//! atomic word; each thread runs a fixed share of the jobs, and each worker then says it is
+//! done with the round, also with an empty share (a worker that was not waited for could read
+//! the next round's table as this one's and run its jobs twice); the caller returns when all
+//! have. The share is fixed (thread w of T runs the jobs k with
 //! (len - 1 - k) mod T = w; the caller is thread 0 and so runs the last job) so that a strip of
 //! the kernel's step stays on one core from step to step, with its data in that core's cache;
 //! with jobs claimed first-come the strips changed cores at random and a step took up to twice as
@@ -113,7 +115,7 @@ struct Shared {
     run: AtomicUsize,
     /// Threads in all.
     threads: usize,
-    /// Jobs of the current round finished.
+    /// Workers that have finished their share of the current round.
     done: AtomicUsize,
     /// A job panicked.
     panicked: AtomicBool,
@@ -124,16 +126,17 @@ impl Shared {
     /// Runs thread `w`'s share of the current round's jobs.
     fn work(&self, w: usize) {
         // The table was written before the round was published, and the next round's cannot be
-        // written before every job of this one, ours included, is done.
+        // written before every worker has finished this one (an empty share included: a worker
+        // with nothing to do must not read the next round's table as this one's).
         let (table, len, run) = (
             self.table.load(SeqCst),
             self.len.load(SeqCst),
             self.run.load(SeqCst),
         );
-        let mut ran = 0;
         for k in (0..len).rev().skip(w).step_by(self.threads) {
             // SAFETY: `run` was stored from a `RunFn` for this round's table, which stays
-            // alive until `done` reaches `len`; job k belongs to this thread alone.
+            // alive until every worker is done with the round; job k belongs to this thread
+            // alone.
             let result = catch_unwind(AssertUnwindSafe(|| unsafe {
                 let run: RunFn = std::mem::transmute::<usize, RunFn>(run);
                 run(table, k)
@@ -141,9 +144,7 @@ impl Shared {
             if result.is_err() {
                 self.panicked.store(true, SeqCst);
             }
-            ran += 1;
         }
-        self.done.fetch_add(ran, SeqCst);
     }
 }
 
@@ -212,6 +213,7 @@ fn worker(s: &Shared, w: usize) {
             }
         };
         s.work(w);
+        s.done.fetch_add(1, SeqCst);
     }
 }
 
@@ -236,7 +238,7 @@ impl Executor for Pool {
             w.thread().unpark();
         }
         s.work(0);
-        while s.done.load(SeqCst) < jobs.len() {
+        while s.done.load(SeqCst) < self.workers.len() {
             std::hint::spin_loop();
         }
         if s.panicked.swap(false, SeqCst) {
@@ -293,6 +295,26 @@ mod tests {
                 for (k, j) in jobs.iter().enumerate() {
                     assert_eq!((j.runs, j.seen), (1, k), "{threads} threads, round {round}");
                 }
+            }
+        }
+    }
+
+    /// More threads than cores and rounds of two jobs: most workers have nothing to do in a
+    /// round, and one that is late must not take the next round's jobs for its own.
+    #[test]
+    fn idle_workers_never_run_the_next_rounds_jobs() {
+        let pool = Pool::new(8).unwrap();
+        for round in 0..300 {
+            let mut jobs: Vec<Count> = (0..2)
+                .map(|k| Count {
+                    k,
+                    runs: 0,
+                    seen: usize::MAX,
+                })
+                .collect();
+            pool.run(&mut jobs);
+            for (k, j) in jobs.iter().enumerate() {
+                assert_eq!((j.runs, j.seen), (1, k), "round {round}");
             }
         }
     }
