@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench/clustered.sh [CLUSTER_TIME [STEPS]]: granshear against LAMMPS from the clustered state of
-# the thesis shear cell (issue 12), on 1 core and on 2.
+# the thesis shear cell, on 1 core and on 2.
 #
 # 1. granshear runs scenes/thesis-shear.toml to t = CLUSTER_TIME (default 3000: the dense central
 #    plug after the two wall clusters merged) with 2 threads (the results do not depend on the

@@ -1,6 +1,5 @@
 #!/usr/bin/env bash
-# bench/compare.sh [STEPS]: granshear against LAMMPS on the thesis shear cell, on 1 and 2 cores
-# (issues 2 and 12).
+# bench/compare.sh [STEPS]: granshear against LAMMPS on the thesis shear cell, on 1 and 2 cores.
 #
 # Runs bench/lammps/in.shear (5000 discs + 360 wall discs, gran/hooke/history, nve/sphere disc,
 # skin 0.4, dt = t_c/50) for STEPS steps (default 20000) on one rank and on 2 MPI ranks
@@ -75,8 +74,7 @@ fi
     echo "granshear: no 'frictional ab2 (2 threads): particle-steps/s: <number>' line"
 
 # --- ratios -------------------------------------------------------------------------------
-bench_ratio "1 core, granshear serial / LAMMPS 1 rank" "$granshear1" "$lammps1" \
-    "; issue 2 asks >= 3x"
+bench_ratio "1 core, granshear serial / LAMMPS 1 rank" "$granshear1" "$lammps1"
 bench_ratio "2 cores, granshear 2 threads / LAMMPS 2 ranks" "$granshear2" "$lammps2"
 bench_ratio "granshear speed-up, 2 threads / serial" "$granshear2" "$granshear1"
 bench_ratio "LAMMPS speed-up, 2 ranks / 1 rank" "$lammps2" "$lammps1"

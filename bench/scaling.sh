@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/scaling.sh [SIDES...]: how the step's cost grows with the system (issue 12).
+# bench/scaling.sh [SIDES...]: how the step's cost grows with the system.
 #
 # Runs `granshear bench --model frictional --integrator ab2 --threads 2 --side S` for box sides
 # S at the thesis's area fraction (default 180 250 360 570 805 1800 2546 8050: 5,000, 9,645,

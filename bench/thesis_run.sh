@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench/thesis_run.sh [TIME]: the whole thesis shear run to t = TIME (default 1500, the plateau),
-# granshear against LAMMPS on 2 cores and on 1 (issue 12).
+# granshear against LAMMPS on 2 cores and on 1.
 #
 # granshear: `granshear run scenes/thesis-shear.toml --time TIME --threads 2 --no-plots --out DIR`
 # (the plots are drawn after the run and are not DEM work; `granshear plot DIR` makes them), and
