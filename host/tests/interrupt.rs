@@ -207,7 +207,18 @@ fn a_run_killed_at_many_moments_resumes_to_the_same_bits() {
 fn sigint_and_sigterm_save_the_run_and_say_how_to_resume_it() {
     let base = folder("signal");
     let scene = base.join("small.toml");
-    std::fs::write(&scene, SCENE).unwrap();
+    // A release build runs the 6,000 steps in about 0.1 s, before the signal is sent: 20 times
+    // as many there, so that the run is still under way.
+    let steps = if cfg!(debug_assertions) {
+        6000
+    } else {
+        120_000
+    };
+    std::fs::write(
+        &scene,
+        SCENE.replace("steps = 6000", &format!("steps = {steps}")),
+    )
+    .unwrap();
     let scene = scene.to_str().unwrap();
     let (reference, _) = straight(&base, scene);
     for (signal, code) in [("INT", 130), ("TERM", 143)] {

@@ -84,7 +84,7 @@ pub fn measure(args: &LadderArgs, dir: &OutputDir) -> Result<CellResult> {
                 args.cell_time,
                 out.display()
             );
-            crate::commands::run::execute(&r, &out, args.force, 1, false)?;
+            crate::commands::run::execute(&r, &out, args.force, Some(1), false)?;
             out
         }
     };

@@ -239,7 +239,7 @@ pub fn run_default() -> Result<Summary> {
         "granshear: no subcommand given: running the default scene (thesis-shear, {DEFAULT_LENGTH} time units) into {}; see `granshear --help`",
         out.display()
     );
-    execute(&r, &out, false, 1, true)
+    execute(&r, &out, false, None, true)
 }
 
 fn apply_overrides(r: &mut Resolved, args: &RunArgs) -> Result<()> {
@@ -263,17 +263,18 @@ fn length_override(args: &RunArgs) -> Result<Option<Length>> {
     Ok(args.steps.map(Length::Steps))
 }
 
-/// Runs a resolved scene into `out` from a fresh start, with the default checkpoint schedule.
+/// Runs a resolved scene into `out` from a fresh start, with the default checkpoint schedule,
+/// on `threads` threads (None: chosen by the scene's size).
 pub fn execute(
     r: &Resolved,
     out: &Path,
     force: bool,
-    threads: usize,
+    threads: Option<usize>,
     plots: bool,
 ) -> Result<Summary> {
     let opts = Options {
         force,
-        threads: Some(threads),
+        threads,
         plots,
         checkpoints: Schedule::default(),
     };

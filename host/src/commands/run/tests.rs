@@ -79,8 +79,8 @@ fn a_run_resumed_from_its_checkpoint_ends_where_a_straight_run_ends() {
     let mut r6 = r3.clone();
     r6.length = Length::Steps(2 * n);
     let (straight, first, second) = (tmp("straight"), tmp("first"), tmp("second"));
-    execute(&r6, &straight, false, 1, false).unwrap();
-    execute(&r3, &first, false, 1, false).unwrap();
+    execute(&r6, &straight, false, Some(1), false).unwrap();
+    execute(&r3, &first, false, Some(1), false).unwrap();
     // n more steps from the checkpoint after n steps, into a new folder: the whole run there,
     // byte for byte (the files of the first n steps copied, the rest appended).
     let steps = n.to_string();
@@ -133,7 +133,7 @@ fn one_two_and_three_threads_write_identical_results() {
     let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
     let files = |threads: usize| {
         let out = tmp(&format!("threads{threads}"));
-        execute(&r, &out, false, threads, false).unwrap();
+        execute(&r, &out, false, Some(threads), false).unwrap();
         let read = |f: &str| std::fs::read(out.join(f)).unwrap();
         let all = (
             read("energy.csv"),
@@ -162,7 +162,7 @@ fn an_elastic_hertz_gas_keeps_its_energy_and_writes_no_checkpoint() {
     let r = scene::from_text("tiny.toml", &text, "tiny").unwrap();
     assert!(r.hertz_scene().is_some());
     let out = tmp("hertz");
-    execute(&r, &out, false, 1, false).unwrap();
+    execute(&r, &out, false, Some(1), false).unwrap();
     let e = read_columns(&out.join("energy.csv"), &["e_total"]).unwrap();
     let pairs = read_columns(&out.join("contacts.csv"), &["pairs"]).unwrap();
     let (e, pairs) = (&e.data[0], &pairs.data[0]);
@@ -183,7 +183,7 @@ fn an_elastic_hertz_gas_keeps_its_energy_and_writes_no_checkpoint() {
 fn a_tiny_scene_end_to_end() {
     let r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
     let out = tmp("e2e");
-    let s = execute(&r, &out, false, 1, true).unwrap();
+    let s = execute(&r, &out, false, Some(1), true).unwrap();
     assert_eq!(s.steps, r.length.steps(r.scene.dt));
 
     // headers exactly as documented
@@ -303,12 +303,14 @@ fn a_tiny_scene_end_to_end() {
     assert!(summary.contains("late stress") && summary.contains("% of the particles in contact"));
 
     // the results are protected
-    let again = execute(&r, &out, false, 1, false).unwrap_err().to_string();
+    let again = execute(&r, &out, false, Some(1), false)
+        .unwrap_err()
+        .to_string();
     assert!(
         again.contains("--force") && again.contains("scene.toml"),
         "{again}"
     );
-    assert!(execute(&r, &out, true, 1, false).is_ok());
+    assert!(execute(&r, &out, true, Some(1), false).is_ok());
     // the resolved scene reads back to the same scene
     let back = scene::load(&out.join("scene.toml")).unwrap();
     assert_eq!(back.scene, r.scene);
@@ -343,8 +345,8 @@ fn the_run_is_reproducible_from_its_seed() {
     let mut r = r;
     r.length = Length::Steps(300);
     let (a, b) = (tmp("seed-a"), tmp("seed-b"));
-    execute(&r, &a, false, 1, false).unwrap();
-    execute(&r, &b, false, 1, false).unwrap();
+    execute(&r, &a, false, Some(1), false).unwrap();
+    execute(&r, &b, false, Some(1), false).unwrap();
     let read = |d: &Path| std::fs::read_to_string(d.join("energy.csv")).unwrap();
     assert_eq!(read(&a), read(&b));
     std::fs::remove_dir_all(&a).unwrap();
@@ -409,17 +411,20 @@ fn a_folder_with_earlier_outputs_is_refused_and_force_leaves_none_of_them() {
     let stale = out.join("snapshots/t0000099.00.svg");
     std::fs::write(&stale, "<svg/>").unwrap();
     let before = contents(&out);
-    let err = format!("{:#}", execute(&r, &out, false, 1, true).unwrap_err());
+    let err = format!("{:#}", execute(&r, &out, false, Some(1), true).unwrap_err());
     assert!(
         err.contains("energy.svg, snapshots, summary.txt") && err.contains("--force"),
         "{err}"
     );
     assert!(contents(&out) == before, "a refused run changed the folder");
-    execute(&r, &out, true, 1, true).unwrap();
+    execute(&r, &out, true, Some(1), true).unwrap();
     assert!(!stale.exists(), "--force left the earlier run's snapshot");
     assert_ne!(std::fs::read(out.join("summary.txt")).unwrap(), b"my notes");
     // a folder holding a run names the resume command
-    let err = format!("{:#}", execute(&r, &out, false, 1, false).unwrap_err());
+    let err = format!(
+        "{:#}",
+        execute(&r, &out, false, Some(1), false).unwrap_err()
+    );
     assert!(
         err.contains(&format!("granshear run --resume {}", out.display())),
         "{err}"
@@ -432,7 +437,7 @@ fn a_failed_resume_leaves_the_folder_as_it_was() {
     let mut r = scene::from_text("tiny.toml", TINY, "tiny").unwrap();
     r.length = Length::Steps(300);
     let out = tmp("failed-resume");
-    execute(&r, &out, false, 1, false).unwrap();
+    execute(&r, &out, false, Some(1), false).unwrap();
     let o = out.display().to_string();
     let scene_file = out.join("other.toml");
     std::fs::write(&scene_file, TINY.replace("count = 200", "count = 201")).unwrap();
@@ -486,7 +491,7 @@ fn a_gas_at_rest_between_still_walls_runs_and_is_plotted() {
     let mut r = scene::from_text("rest.toml", &text, "rest").unwrap();
     r.length = Length::Steps(200);
     let out = tmp("rest");
-    execute(&r, &out, false, 1, true).unwrap();
+    execute(&r, &out, false, Some(1), true).unwrap();
     // nothing moves: every energy is zero, the plot is drawn on a linear axis
     let e = read_columns(&out.join("energy.csv"), &["e_total"]).unwrap();
     assert!(e.get("e_total").iter().all(|&v| v == 0.0));

@@ -172,7 +172,11 @@ pub fn run(args: &TaskArgs) -> Result<()> {
         .arg(args.dir.join(&entry.scene))
         .arg("--out")
         .arg(part_dir(&out, k))
-        .arg("--no-plots");
+        .arg("--no-plots")
+        // The sweep runs tasks side by side (`--jobs`): one thread each, so that the tasks'
+        // spinning workers do not take turns on the cores.
+        .arg("--threads")
+        .arg("1");
     if let Some(ck) = &resume {
         cmd.arg("--resume")
             .arg(ck)
