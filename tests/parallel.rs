@@ -109,6 +109,12 @@ fn frictional_vv_lees_edwards() {
 }
 
 #[test]
+fn frictional_vv_walls() {
+    // The walls' velocity-Verlet correction runs in the last strip's job.
+    check::<Frictional>(Integrator::VelocityVerlet, false);
+}
+
+#[test]
 fn smooth_ab2_walls() {
     check::<Smooth>(Integrator::AdamsBashforth2, false);
 }

@@ -87,6 +87,8 @@ pub(crate) struct Sweep<R> {
     pub touching: u32,
     /// Largest squared displacement of a free disc.
     pub max_d2: R,
+    /// Largest displacement of a wall (module [`walls`](super::walls)).
+    pub walls_moved: R,
 }
 
 /// Runs the pair loop over the list's entries and then finishes the free discs with `update`;

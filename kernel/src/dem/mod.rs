@@ -17,6 +17,7 @@ pub mod scene;
 pub mod sim;
 pub mod storage;
 pub mod stress;
+mod walls;
 
 pub use boundary::{Boundary, WallParams};
 pub use contact::{

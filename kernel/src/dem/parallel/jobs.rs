@@ -9,6 +9,7 @@ use crate::dem::contact::ContactLaw;
 use crate::dem::forces::{pair_contact, Kinematics, Sweep};
 use crate::dem::integrate::{vv_drift, Discs, Update};
 use crate::dem::model::Model;
+use crate::dem::walls::WallPass;
 use crate::Real;
 
 /// Phase 1: a run of crossing pairs, whose entries are `entries` (in list order); `history`
@@ -94,6 +95,8 @@ pub(crate) struct StripJob<'s, R, I, M, L, U> {
     pub history: &'s mut [R],
     pub crossing: Crossing<'s, R>,
     pub update: U,
+    /// The walls' pass (the last strip, which holds the wall discs after its `free` particles).
+    pub walls: Option<WallPass<R>>,
     pub out: Sweep<R>,
     pub model: PhantomData<M>,
 }
@@ -178,6 +181,9 @@ impl<R: Real, I: Images<R> + Send, M: Model, L: ContactLaw<R>, U: Update<R> + Se
             }
         }
         out.max_d2 = self.update.finish_all::<I, M>(d, self.free, &self.wrap);
+        if let Some(walls) = &mut self.walls {
+            walls.run(d, self.free, M::ROTATION);
+        }
         self.out = out;
     }
 }

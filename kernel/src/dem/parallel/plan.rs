@@ -9,6 +9,10 @@ use crate::Real;
 /// as much as two entries that do not touch).
 const DISC_WORK: usize = 2;
 
+/// Work of one wall disc in the walls' pass of the last strip's job (module `walls`: its force
+/// summed and cleared, the disc placed), in the same units.
+const WALL_WORK: usize = 3;
+
 impl<R: Real> Parallel<'_, R> {
     /// Splits the list with row starts `start` (n + 1) and partners `partner` into at most
     /// `self.jobs` strips; `free` discs are particles (the rest, wall discs, join the last
@@ -30,7 +34,7 @@ impl<R: Real> Parallel<'_, R> {
         let n = start.len().saturating_sub(1);
         let free = free.min(n);
         let work = |i: usize| start[i] as usize + DISC_WORK * i.min(free);
-        let total = work(free);
+        let total = work(free) + WALL_WORK * (n - free);
         self.bound[0] = 0;
         let mut lo = 0;
         for k in 1..strips {

@@ -32,6 +32,7 @@ use super::parallel::{
 };
 use super::scene::{Integrator, Scene};
 use super::storage::{Buffers, Capacity, CapacityError};
+use super::walls::{self, WallMove, WallPass};
 use crate::rng::Rng;
 use crate::Real;
 
@@ -277,33 +278,37 @@ impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
 
     /// Puts the wall discs where their walls are, with their walls' velocity.
     fn place_walls(&mut self) {
-        let nw = self.wall_discs;
-        if nw == 0 {
-            return;
+        let (f, n) = (self.free, self.n);
+        let d = &mut self.b.discs;
+        if let (Some(pos), Some(vel)) = (d.pos.get_mut(f..n), d.vel.get_mut(f..n)) {
+            let (width, height) = (self.scene.width, self.scene.height);
+            walls::place(&self.clock.walls, self.wall_discs, width, height, pos, vel);
         }
-        let lx = self.scene.width;
-        let spacing = lx / R::from_u32(nw as u32);
-        let half = self.scene.height * R::HALF;
-        for (w, wall) in self.clock.walls.iter().enumerate() {
-            let shift = wall.x - lx * (wall.x / lx).floor();
-            let y = if w == 0 { -half } else { half };
-            let first = self.free + w * nw;
-            for k in 0..nw {
-                let i = first + k;
-                self.b.discs.pos[i] = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
-                self.b.discs.vel[i] = [wall.u, R::ZERO];
-            }
+    }
+
+    /// The walls' pass after a pair loop with `motion` (module [`walls`]); `None` without
+    /// walls.
+    fn wall_pass(&self, motion: WallMove<R>) -> Option<WallPass<R>> {
+        let params = self.wall_params()?;
+        if self.wall_discs == 0 {
+            return None;
         }
+        Some(WallPass {
+            walls: self.clock.walls,
+            params,
+            particle_mass: self.scene.mass,
+            per_wall: self.wall_discs,
+            width: self.scene.width,
+            height: self.scene.height,
+            motion,
+            moved: R::ZERO,
+        })
     }
 
     /// The acceleration of wall w (4.1) at its velocity `u` with the force of the last pair loop.
     fn wall_acceleration(&self, w: usize, u: R) -> R {
-        let Some(p) = self.wall_params() else {
-            return R::ZERO;
-        };
-        let target = if w == 0 { -p.speed } else { p.speed };
-        let mass = p.mass_ratio * self.scene.mass * R::from_u32(self.wall_discs as u32);
-        -p.gamma * (u - target) + self.clock.walls[w].f_ex / mass
+        self.wall_pass(WallMove::Hold)
+            .map_or(R::ZERO, |p| p.acceleration(w, u))
     }
 }
 

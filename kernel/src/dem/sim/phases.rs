@@ -1,6 +1,7 @@
 //! The step's force computation split into strips (module [`parallel`](crate::dem::parallel)):
 //! phase 1, every strip's crossing pairs; phase 2, every strip's own pair loop and the
-//! integrator's finish of its discs. The walls' forces are then summed as in the serial step.
+//! integrator's finish of its discs, and in the last strip's job the walls' pass (module
+//! [`walls`](crate::dem::walls)).
 
 use super::*;
 
@@ -12,6 +13,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         exec: &E,
         update: U,
         wrap_offset: R,
+        walls: WallMove<R>,
     ) -> Sweep<R> {
         let (n, l) = (self.n, self.clock.list as usize);
         if par.built_for != Some(self.clock.rebuilds) {
@@ -25,13 +27,19 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         }
         if par.strips == 1 {
             // One strip crosses nothing: it is the serial loop.
-            return self.run_sweep(update, wrap_offset);
+            return self.run_sweep(update, wrap_offset, walls);
         }
         let (periodic, le) = (self.periodic_x(), self.le_images());
-        let out = match self.scene.boundary {
+        let walls = self.wall_pass(walls);
+        let (out, walls) = match self.scene.boundary {
             Boundary::Walls(_) => {
                 let crossing = self.cross_phase(periodic, par, exec);
-                self.strip_phase(periodic, periodic, update, par, exec, crossing)
+                let phase = Phase2 {
+                    update,
+                    walls,
+                    crossing,
+                };
+                self.strip_phase(periodic, periodic, par, exec, phase)
             }
             Boundary::LeesEdwards { .. } => {
                 let wrap = LeesEdwards {
@@ -39,10 +47,17 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                     ..le
                 };
                 let crossing = self.cross_phase(le, par, exec);
-                self.strip_phase(le, wrap, update, par, exec, crossing)
+                let phase = Phase2 {
+                    update,
+                    walls,
+                    crossing,
+                };
+                self.strip_phase(le, wrap, par, exec, phase)
             }
         };
-        self.collect_wall_forces();
+        if let Some(pass) = walls {
+            self.clock.walls = pass.walls;
+        }
         out
     }
 
@@ -154,17 +169,16 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         jobs.iter().map(|j| j.touching).sum()
     }
 
-    /// Phase 2: every strip's pair loop with the crossing forces, and its discs' finish.
-    #[allow(clippy::too_many_arguments)]
+    /// Phase 2: every strip's pair loop with the crossing forces, and its discs' finish; the
+    /// last strip's job also runs the walls' pass, returned with its results.
     fn strip_phase<I: Images<R> + Send, U: Update<R> + Send, E: Executor>(
         &mut self,
         images: I,
         wrap: I,
-        update: U,
         par: &mut Parallel<'_, R>,
         exec: &E,
-        crossing_touching: u32,
-    ) -> Sweep<R> {
+        phase: Phase2<R, U>,
+    ) -> (Sweep<R>, Option<WallPass<R>>) {
         let (n, l, free) = (self.n, self.clock.list as usize, self.free);
         let b = &mut self.b;
         let start = &b.row_start[l][..=n];
@@ -201,22 +215,31 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                     incoming: &par.incoming[par.in_bound[t] as usize..par.in_bound[t + 1] as usize],
                     outgoing: par.slot_bound[t] as usize,
                 },
-                update,
+                update: phase.update,
+                walls: if t + 1 == par.strips {
+                    phase.walls
+                } else {
+                    None
+                },
                 out: Sweep::default(),
                 model: PhantomData,
             });
         }
         exec.run(&mut jobs);
-        jobs.iter().fold(
+        let walls = jobs.last().and_then(|j| j.walls);
+        let out = jobs.iter().fold(
             Sweep {
-                touching: crossing_touching,
+                touching: phase.crossing,
                 max_d2: R::ZERO,
+                walls_moved: walls.map_or(R::ZERO, |p| p.moved),
             },
             |s, j| Sweep {
                 touching: s.touching + j.out.touching,
                 max_d2: s.max_d2.max(j.out.max_d2),
+                ..s
             },
-        )
+        );
+        (out, walls)
     }
 }
 
@@ -227,4 +250,12 @@ fn take_front<'s, R, M: Model>(history: &mut &'s mut [R], len: usize) -> &'s mut
     let (front, rest) = core::mem::take(history).split_at_mut(len);
     *history = rest;
     front
+}
+
+/// What phase 2 needs beyond the split: the integrator's pass, the walls' pass (for the last
+/// strip) and the touching crossing pairs of phase 1.
+struct Phase2<R, U> {
+    update: U,
+    walls: Option<WallPass<R>>,
+    crossing: u32,
 }

@@ -4,10 +4,15 @@
 use super::*;
 
 impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
-    /// Runs the pair loop and then `update` (module [`integrate`]); the walls' F_ex are then
-    /// summed from their discs, whose accumulators are cleared. Discs that move are wrapped with
-    /// the seam offset `wrap_offset` (that of the new time).
-    pub(super) fn run_sweep<U: Update<R>>(&mut self, update: U, wrap_offset: R) -> Sweep<R> {
+    /// Runs the pair loop and then `update` (module [`integrate`]), then the walls' pass with
+    /// `motion` (module [`walls`]). Discs that move are wrapped with the seam offset
+    /// `wrap_offset` (that of the new time).
+    pub(super) fn run_sweep<U: Update<R>>(
+        &mut self,
+        update: U,
+        wrap_offset: R,
+        motion: WallMove<R>,
+    ) -> Sweep<R> {
         let n = self.n;
         let l = self.clock.list as usize;
         let pairs = self.b.row_start[l][n] as usize;
@@ -24,7 +29,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         };
         let mut d = b.discs.cut(n, M::ROTATION);
         let (law, dt, free) = (&self.law, self.scene.dt, self.free);
-        let out = match self.scene.boundary {
+        let mut out = match self.scene.boundary {
             Boundary::Walls(_) => {
                 sweep::<R, _, M, L, U>(law, &periodic, &periodic, dt, free, rows, &mut d, update)
             }
@@ -36,24 +41,12 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                 sweep::<R, _, M, L, U>(law, &le, &wrap, dt, free, rows, &mut d, update)
             }
         };
-        self.collect_wall_forces();
-        out
-    }
-
-    /// Each wall's F_ex, summed from its discs' accumulators (in index order), which are then
-    /// cleared for the next step.
-    pub(super) fn collect_wall_forces(&mut self) {
-        let nw = self.wall_discs;
-        for w in 0..2 {
-            let discs = self.free + w * nw..self.free + (w + 1) * nw;
-            self.clock.walls[w].f_ex = self.b.discs.force[discs.clone()]
-                .iter()
-                .fold(R::ZERO, |s, f| s + f[0]);
-            self.b.discs.force[discs.clone()].fill([R::ZERO; 2]);
-            if M::ROTATION {
-                self.b.discs.torque[discs].fill(R::ZERO);
-            }
+        if let Some(mut pass) = self.wall_pass(motion) {
+            pass.run(&mut self.b.discs.cut(n, M::ROTATION), free, M::ROTATION);
+            self.clock.walls = pass.walls;
+            out.walls_moved = pass.moved;
         }
+        out
     }
 
     /// The seam offset after this step.
@@ -119,15 +112,10 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
             half_dt,
         };
         let offset = self.next_seam_offset();
-        let out = engine.sweep(self, scheme, offset);
-        let mut wall_move = R::ZERO;
-        for w in 0..2 {
-            let a = self.wall_acceleration(w, self.clock.walls[w].u);
-            let dx = self.clock.walls[w].ab2_step(a, first, half_dt);
-            wall_move = wall_move.max(dx.abs());
-        }
+        let walls = WallMove::AdamsBashforth2 { first, half_dt };
+        let out = engine.sweep(self, scheme, offset, walls);
         self.clock.forces_valid = true;
-        self.finish_step(out.max_d2.sqrt().max(wall_move));
+        self.finish_step(out.max_d2.sqrt().max(out.walls_moved));
         Ok(StepReport {
             contacts: out.touching,
             rebuilt,
@@ -141,7 +129,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         if !self.clock.forces_valid {
             rebuilt |= engine.ensure_list(self)?;
             let offset = self.clock.seam_offset;
-            engine.sweep(self, StoreForce, offset);
+            engine.sweep(self, StoreForce, offset, WallMove::Hold);
             self.clock.forces_valid = true;
         }
         let (dt, m, inertia) = (self.scene.dt, self.scene.mass, self.scene.inertia);
@@ -163,6 +151,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
             let dx = self.clock.walls[w].vv_drift(*a_old, dt);
             wall_move = wall_move.max(dx.abs());
         }
+        self.place_walls();
         self.finish_step(max_d2.sqrt().max(wall_move));
         rebuilt |= engine.ensure_list(self)?;
         let scheme = VerletCorrect {
@@ -170,26 +159,21 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
             ci: half_dt / inertia,
         };
         let offset = self.clock.seam_offset;
-        let out = engine.sweep(self, scheme, offset);
-        for (w, a_old) in a_old.iter().enumerate() {
-            let a_new = self.wall_acceleration(w, self.clock.walls[w].u);
-            self.clock.walls[w].vv_correct(*a_old, a_new, dt);
-        }
-        self.place_walls();
+        let walls = WallMove::VerletCorrect { a_old, dt };
+        let out = engine.sweep(self, scheme, offset, walls);
         Ok(StepReport {
             contacts: out.touching,
             rebuilt,
         })
     }
 
-    /// The end of every step's drift: walls placed, the seam advanced, the skin bookkeeping and
-    /// the clock.
+    /// The end of every step's drift (the walls placed before it): the seam advanced, the skin
+    /// bookkeeping and the clock.
     fn finish_step(&mut self, max_move: R) {
         if let Boundary::LeesEdwards { speed } = self.scene.boundary {
             self.clock.seam_offset = self.next_seam_offset();
             self.clock.seam_drift += (R::TWO * speed * self.scene.dt).abs();
         }
-        self.place_walls();
         self.clock.displacement += max_move;
         self.clock.time += self.scene.dt;
         self.clock.steps += 1;
@@ -213,6 +197,7 @@ trait Engine<R: Real, M: Model, L: ContactLaw<R>> {
         sim: &mut Sim<'_, R, M, L>,
         update: U,
         wrap_offset: R,
+        walls: WallMove<R>,
     ) -> Sweep<R>;
 }
 
@@ -239,8 +224,9 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Engine<R, M, L> for SerialEngine {
         sim: &mut Sim<'_, R, M, L>,
         update: U,
         wrap_offset: R,
+        walls: WallMove<R>,
     ) -> Sweep<R> {
-        sim.run_sweep(update, wrap_offset)
+        sim.run_sweep(update, wrap_offset, walls)
     }
 }
 
@@ -270,7 +256,8 @@ impl<R: Real, M: Model, L: ContactLaw<R>, E: Executor> Engine<R, M, L>
         sim: &mut Sim<'_, R, M, L>,
         update: U,
         wrap_offset: R,
+        walls: WallMove<R>,
     ) -> Sweep<R> {
-        sim.run_parallel_sweep(self.par, self.exec, update, wrap_offset)
+        sim.run_parallel_sweep(self.par, self.exec, update, wrap_offset, walls)
     }
 }

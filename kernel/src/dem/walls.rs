@@ -1,0 +1,127 @@
+//! The walls' part of a step after the pair loop: each wall's F_ex summed from its discs'
+//! accumulators, the wall's equation of motion (thesis (4.1), SPEC sec. 3)
+//!
+//! ```text
+//! du/dt = -gamma_w (u - u_w) + F_ex / M_w,   M_w = mass_ratio x m x (discs per wall),
+//! ```
+//!
+//! advanced by the step's scheme, and the wall's discs placed where the wall now is. The serial
+//! step runs it after its pair loop; the parallel step runs it in the job of the last strip,
+//! which holds the wall discs (module [`parallel`](super::parallel)), so that it is not a serial
+//! tail of every step. The arithmetic is the same in both, so the results are.
+//!
+//! Storage (module [`sim`](super::sim)): the lower wall's discs, then the upper wall's, each
+//! `per_wall` of them evenly spaced in x, after the free discs.
+
+use super::boundary::{wrap, WallParams, WallState};
+use super::integrate::Discs;
+use crate::Real;
+
+/// How the walls move after the pair loop.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum WallMove<R> {
+    /// Not at all: only F_ex is summed (velocity Verlet's first force computation).
+    Hold,
+    /// One Adams-Bashforth-2 step with the acceleration from this loop's F_ex (Euler on the
+    /// `first` step), as the particles.
+    AdamsBashforth2 { first: bool, half_dt: R },
+    /// Velocity Verlet's correction u += dt (a_new - a_old) / 2, with the drift's `a_old`.
+    VerletCorrect { a_old: [R; 2], dt: R },
+}
+
+/// The walls' state and what the pass needs of the scene; the pass updates `walls` and
+/// reports the largest wall displacement in `moved`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct WallPass<R> {
+    pub walls: [WallState<R>; 2],
+    pub params: WallParams<R>,
+    /// The particle mass m.
+    pub particle_mass: R,
+    pub per_wall: usize,
+    /// Box width W and height Delta.
+    pub width: R,
+    pub height: R,
+    pub motion: WallMove<R>,
+    /// Largest |x displacement| of a wall in the pass.
+    pub moved: R,
+}
+
+impl<R: Real> WallPass<R> {
+    /// The pass over discs `d` whose wall discs start at index `first`: F_ex summed in index
+    /// order (the accumulators cleared for the next step), the walls moved, their discs placed.
+    pub fn run(&mut self, d: &mut Discs<'_, R>, first: usize, rotation: bool) {
+        let nw = self.per_wall;
+        for (w, wall) in self.walls.iter_mut().enumerate() {
+            let discs = first + w * nw..first + (w + 1) * nw;
+            wall.f_ex = match d.force.get_mut(discs.clone()) {
+                Some(f) => {
+                    let sum = f.iter().fold(R::ZERO, |s, f| s + f[0]);
+                    f.fill([R::ZERO; 2]);
+                    sum
+                }
+                None => R::ZERO,
+            };
+            if rotation {
+                if let Some(t) = d.torque.get_mut(discs) {
+                    t.fill(R::ZERO);
+                }
+            }
+        }
+        match self.motion {
+            WallMove::Hold => return,
+            WallMove::AdamsBashforth2 { first, half_dt } => {
+                for w in 0..2 {
+                    let a = self.acceleration(w, self.walls[w].u);
+                    let dx = self.walls[w].ab2_step(a, first, half_dt);
+                    self.moved = self.moved.max(dx.abs());
+                }
+            }
+            WallMove::VerletCorrect { a_old, dt } => {
+                for (w, a_old) in a_old.into_iter().enumerate() {
+                    let a_new = self.acceleration(w, self.walls[w].u);
+                    self.walls[w].vv_correct(a_old, a_new, dt);
+                }
+            }
+        }
+        let discs = first..first + 2 * nw;
+        if let (Some(pos), Some(vel)) = (d.pos.get_mut(discs.clone()), d.vel.get_mut(discs)) {
+            place(&self.walls, nw, self.width, self.height, pos, vel);
+        }
+    }
+
+    /// The acceleration (4.1) of wall w (0 lower, 1 upper) at velocity `u` with its F_ex.
+    pub fn acceleration(&self, w: usize, u: R) -> R {
+        let p = self.params;
+        let target = if w == 0 { -p.speed } else { p.speed };
+        let mass = p.mass_ratio * self.particle_mass * R::from_u32(self.per_wall as u32);
+        -p.gamma * (u - target) + self.walls[w].f_ex / mass
+    }
+}
+
+/// Puts the `2 per_wall` wall discs `pos`, `vel` where their walls are (evenly spaced from the
+/// wall's x displacement, at y = -+Delta/2), with their walls' velocity.
+pub(crate) fn place<R: Real>(
+    walls: &[WallState<R>; 2],
+    per_wall: usize,
+    width: R,
+    height: R,
+    pos: &mut [[R; 2]],
+    vel: &mut [[R; 2]],
+) {
+    if per_wall == 0 {
+        return;
+    }
+    let lx = width;
+    let spacing = lx / R::from_u32(per_wall as u32);
+    let half = height * R::HALF;
+    let discs = pos.chunks_mut(per_wall).zip(vel.chunks_mut(per_wall));
+    for ((w, wall), (pos, vel)) in walls.iter().enumerate().zip(discs) {
+        let shift = wall.x - lx * (wall.x / lx).floor();
+        let y = if w == 0 { -half } else { half };
+        // A flat loop over the two slices (no index checks), which the compiler vectorises.
+        for (k, (p, v)) in pos.iter_mut().zip(vel.iter_mut()).enumerate() {
+            *p = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
+            *v = [wall.u, R::ZERO];
+        }
+    }
+}
