@@ -5,8 +5,9 @@
 //! du/dt = -gamma_w (u - u_w) + F_ex / M_w,   M_w = mass_ratio x m x (discs per wall),
 //! ```
 //!
-//! advanced by the step's scheme, and the wall's discs placed where the wall now is. The serial
-//! step runs it after its pair loop; the parallel step runs it in the job of the last strip,
+//! advanced by the step's scheme, and the wall's discs placed where the wall now is (and, for
+//! velocity Verlet, the walls' drift before the pair loop, with their discs placed). The serial
+//! step runs it after its pair loop (and drift); the parallel step in the job of the last strip,
 //! which holds the wall discs (module [`parallel`](super::parallel)), so that it is not a serial
 //! tail of every step. The arithmetic is the same in both, so the results are.
 //!
@@ -44,6 +45,8 @@ pub(crate) struct WallPass<R> {
     pub motion: WallMove<R>,
     /// Largest |x displacement| of a wall in the pass.
     pub moved: R,
+    /// Each wall's acceleration at the start of velocity Verlet's drift ([`drift`](Self::drift)).
+    pub a_old: [R; 2],
 }
 
 impl<R: Real> WallPass<R> {
@@ -87,6 +90,25 @@ impl<R: Real> WallPass<R> {
         if let (Some(pos), Some(vel)) = (d.pos.get_mut(discs.clone()), d.vel.get_mut(discs)) {
             place(&self.walls, nw, self.width, self.height, pos, vel);
         }
+    }
+
+    /// Velocity Verlet's drift of the walls (x += dt u + dt^2 a / 2, u += dt a, with a from the
+    /// last pair loop's F_ex, kept in `a_old`) and their discs `pos`, `vel` placed.
+    pub fn drift(&mut self, dt: R, pos: &mut [[R; 2]], vel: &mut [[R; 2]]) {
+        for w in 0..2 {
+            let a = self.acceleration(w, self.walls[w].u);
+            let dx = self.walls[w].vv_drift(a, dt);
+            self.moved = self.moved.max(dx.abs());
+            self.a_old[w] = a;
+        }
+        place(
+            &self.walls,
+            self.per_wall,
+            self.width,
+            self.height,
+            pos,
+            vel,
+        );
     }
 
     /// The acceleration (4.1) of wall w (0 lower, 1 upper) at velocity `u` with its F_ex.

@@ -188,13 +188,15 @@ impl<R: Real, I: Images<R> + Send, M: Model, L: ContactLaw<R>, U: Update<R> + Se
     }
 }
 
-/// Velocity Verlet's drift (`integrate::vv_drift`) of one strip's free discs.
+/// Velocity Verlet's drift (`integrate::vv_drift`) of one strip's `free` particles, and in the
+/// last strip's job the walls' drift (its wall discs follow its particles).
 pub(crate) struct DriftJob<'s, R, W, M> {
     pub discs: Discs<'s, R>,
     pub free: usize,
     /// (dt, dt/m, dt/I).
     pub coefficients: (R, R, R),
     pub wrap: W,
+    pub walls: Option<WallPass<R>>,
     pub max_d2: R,
     pub model: PhantomData<M>,
 }
@@ -203,5 +205,13 @@ impl<R: Real, W: Images<R> + Send, M: Model> Job for DriftJob<'_, R, W, M> {
     fn run(&mut self) {
         self.max_d2 =
             vv_drift::<R, W, M>(&mut self.discs, self.free, self.coefficients, &self.wrap);
+        let d = &mut self.discs;
+        if let (Some(p), Some(pos), Some(vel)) = (
+            self.walls.as_mut(),
+            d.pos.get_mut(self.free..),
+            d.vel.get_mut(self.free..),
+        ) {
+            p.drift(self.coefficients.0, pos, vel);
+        }
     }
 }

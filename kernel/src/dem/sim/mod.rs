@@ -302,13 +302,8 @@ impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
             height: self.scene.height,
             motion,
             moved: R::ZERO,
+            a_old: [R::ZERO; 2],
         })
-    }
-
-    /// The acceleration of wall w (4.1) at its velocity `u` with the force of the last pair loop.
-    fn wall_acceleration(&self, w: usize, u: R) -> R {
-        self.wall_pass(WallMove::Hold)
-            .map_or(R::ZERO, |p| p.acceleration(w, u))
     }
 }
 

@@ -63,21 +63,22 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
 
     /// Velocity Verlet's drift of the free discs split by the current strips (evenly before the
     /// first split): the same arithmetic per disc as the serial drift, and the same largest
-    /// squared displacement.
+    /// squared displacement; the walls' drift in the last strip's job.
     pub(super) fn parallel_drift<W: Images<R> + Send, E: Executor>(
         &mut self,
         par: &Parallel<'_, R>,
         exec: &E,
         coefficients: (R, R, R),
         wrap: W,
+        walls: &mut Option<WallPass<R>>,
     ) -> R {
-        let free = self.free;
+        let (free, n) = (self.free, self.n);
         let strips = if par.built_for.is_some() {
             par.strips
         } else {
             par.jobs
         };
-        let mut rest = self.b.discs.cut(free, M::ROTATION);
+        let mut rest = self.b.discs.cut(n, M::ROTATION);
         let mut jobs = heapless::Vec::<DriftJob<'_, R, W, M>, MAX_JOBS>::new();
         let mut a = 0;
         for t in 0..strips {
@@ -86,8 +87,10 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
             } else {
                 free * (t + 1) / strips
             };
-            let z = if t + 1 == strips { free } else { z.max(a) };
-            let (discs, tail) = rest.split(z - a, M::ROTATION);
+            let last = t + 1 == strips;
+            let z = if last { free } else { z.max(a) };
+            // The last strip's discs include the wall discs after its particles.
+            let (discs, tail) = rest.split(if last { n - a } else { z - a }, M::ROTATION);
             rest = tail;
             // Cannot fail: strips <= MAX_JOBS.
             let _ = jobs.push(DriftJob {
@@ -95,12 +98,16 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
                 free: z - a,
                 coefficients,
                 wrap,
+                walls: if last { *walls } else { None },
                 max_d2: R::ZERO,
                 model: PhantomData,
             });
             a = z;
         }
         exec.run(&mut jobs);
+        if let Some(p) = jobs.last().and_then(|j| j.walls) {
+            *walls = Some(p);
+        }
         jobs.iter().fold(R::ZERO, |m, j| m.max(j.max_d2))
     }
 

@@ -140,18 +140,15 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         };
         let periodic = self.periodic_x();
         let coefficients = (dt, dt / m, dt / inertia);
+        let mut walls = self.wall_pass(WallMove::Hold);
         let max_d2 = match self.scene.boundary {
-            Boundary::Walls(_) => engine.drift(self, coefficients, periodic),
-            Boundary::LeesEdwards { .. } => engine.drift(self, coefficients, wrap_le),
+            Boundary::Walls(_) => engine.drift(self, coefficients, periodic, &mut walls),
+            Boundary::LeesEdwards { .. } => engine.drift(self, coefficients, wrap_le, &mut walls),
         };
-        let mut a_old = [R::ZERO; 2];
-        let mut wall_move = R::ZERO;
-        for (w, a_old) in a_old.iter_mut().enumerate() {
-            *a_old = self.wall_acceleration(w, self.clock.walls[w].u);
-            let dx = self.clock.walls[w].vv_drift(*a_old, dt);
-            wall_move = wall_move.max(dx.abs());
+        let (a_old, wall_move) = walls.map_or(([R::ZERO; 2], R::ZERO), |p| (p.a_old, p.moved));
+        if let Some(p) = walls {
+            self.clock.walls = p.walls;
         }
-        self.place_walls();
         self.finish_step(max_d2.sqrt().max(wall_move));
         rebuilt |= engine.ensure_list(self)?;
         let scheme = VerletCorrect {
@@ -184,12 +181,14 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
 trait Engine<R: Real, M: Model, L: ContactLaw<R>> {
     fn ensure_list(&mut self, sim: &mut Sim<'_, R, M, L>) -> Result<bool, StepError>;
 
-    /// Velocity Verlet's drift of the free discs; returns the largest squared displacement.
+    /// Velocity Verlet's drift of the free discs and of the walls (`walls`, module [`walls`]);
+    /// returns the discs' largest squared displacement.
     fn drift<W: Images<R> + Send>(
         &mut self,
         sim: &mut Sim<'_, R, M, L>,
         coefficients: (R, R, R),
         wrap: W,
+        walls: &mut Option<WallPass<R>>,
     ) -> R;
 
     fn sweep<U: Update<R> + Send>(
@@ -213,10 +212,17 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Engine<R, M, L> for SerialEngine {
         sim: &mut Sim<'_, R, M, L>,
         coefficients: (R, R, R),
         wrap: W,
+        walls: &mut Option<WallPass<R>>,
     ) -> R {
         let (n, free) = (sim.n, sim.free);
         let mut d = sim.b.discs.cut(n, M::ROTATION);
-        integrate::vv_drift::<R, W, M>(&mut d, free, coefficients, &wrap)
+        let max_d2 = integrate::vv_drift::<R, W, M>(&mut d, free, coefficients, &wrap);
+        if let (Some(p), Some(pos), Some(vel)) =
+            (walls.as_mut(), d.pos.get_mut(free..), d.vel.get_mut(free..))
+        {
+            p.drift(coefficients.0, pos, vel);
+        }
+        max_d2
     }
 
     fn sweep<U: Update<R> + Send>(
@@ -247,8 +253,9 @@ impl<R: Real, M: Model, L: ContactLaw<R>, E: Executor> Engine<R, M, L>
         sim: &mut Sim<'_, R, M, L>,
         coefficients: (R, R, R),
         wrap: W,
+        walls: &mut Option<WallPass<R>>,
     ) -> R {
-        sim.parallel_drift(self.par, self.exec, coefficients, wrap)
+        sim.parallel_drift(self.par, self.exec, coefficients, wrap, walls)
     }
 
     fn sweep<U: Update<R> + Send>(
