@@ -14,7 +14,9 @@
 //!    lower wall's; more where a boundary runs through a dense cluster);
 //! 2. strip jobs: each strip's discs start from zero with the crossing forces they receive (in
 //!    list order), then the serial pair loop runs over the strip's rows (internal pairs computed,
-//!    crossing ones taken from phase 1), then the integrator finishes the strip's discs.
+//!    crossing ones taken from phase 1), then the integrator finishes the strip's discs; the
+//!    last strip's job, which holds the wall discs, then runs the walls' pass (module
+//!    `walls`: their F_ex, their motion, their discs placed), so that it is no serial tail.
 //!
 //! Why the result is the serial step's, bit for bit, for every strip count: the serial loop
 //! accumulates each disc's force from zero in list order (module `forces`). The entries that
@@ -26,7 +28,8 @@
 //! if the crossing pairs exceed the capacity given for them, fewer strips are used (down to one,
 //! which has none).
 //!
-//! Velocity Verlet's drift before the pair loop is split by the same strips. The neighbour-list
+//! Velocity Verlet's drift before the pair loop is split by the same strips (the walls' drift in
+//! the last one). The neighbour-list
 //! rebuild is split the same way (module `build`): each job searches the
 //! neighbours of a range of discs into that range's own part of the partner array (a row never
 //! exceeds its capacity, so ranges cannot collide), the parts are then moved together in order,
