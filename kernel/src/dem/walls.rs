@@ -147,3 +147,113 @@ pub(crate) fn place<R: Real>(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pass(walls: [WallState<f64>; 2], per_wall: usize, motion: WallMove<f64>) -> WallPass<f64> {
+        WallPass {
+            walls,
+            params: WallParams::thesis(),
+            particle_mass: 1.0,
+            per_wall,
+            width: 10.0,
+            height: 6.0,
+            motion,
+            moved: 0.0,
+            a_old: [0.0; 2],
+        }
+    }
+
+    fn wall(x: f64, u: f64) -> WallState<f64> {
+        WallState {
+            x,
+            u,
+            ..WallState::default()
+        }
+    }
+
+    #[test]
+    fn wall_discs_are_evenly_spaced_from_the_wall_and_wrapped_into_the_box() {
+        // W = 10, 4 discs per wall: spacing 2.5; the lower wall at x = -2.5, the upper at 13.
+        let walls = [wall(-2.5, -1.0), wall(13.0, 1.0)];
+        let (mut pos, mut vel) = ([[9.0; 2]; 8], [[9.0; 2]; 8]);
+        place(&walls, 4, 10.0, 6.0, &mut pos, &mut vel);
+        let x = pos.map(|p| p[0]);
+        // (x_wall + k W / n) mod W, in storage order k = 0..n
+        assert_eq!(x, [7.5, 0.0, 2.5, 5.0, 3.0, 5.5, 8.0, 0.5]);
+        assert!(pos[..4].iter().all(|p| p[1] == -3.0) && pos[4..].iter().all(|p| p[1] == 3.0));
+        assert!(vel[..4].iter().all(|v| *v == [-1.0, 0.0]));
+        assert!(vel[4..].iter().all(|v| *v == [1.0, 0.0]));
+    }
+
+    #[test]
+    fn the_pass_sums_each_walls_force_and_clears_the_accumulators() {
+        const N: usize = 2 + 2 * 3;
+        let mut force: [[f64; 2]; N] = core::array::from_fn(|k| [k as f64, 1.0]);
+        let (mut pos, mut vel, mut prev) = ([[0.0; 2]; N], [[0.0; 2]; N], [[0.0; 2]; N]);
+        let (mut spin, mut torque, mut torque_prev) = ([0.0; N], [5.0; N], [0.0; N]);
+        let mut d = Discs {
+            pos: &mut pos,
+            vel: &mut vel,
+            force: &mut force,
+            force_prev: &mut prev,
+            spin: &mut spin,
+            torque: &mut torque,
+            torque_prev: &mut torque_prev,
+        };
+        let start = [wall(1.0, -1.0), wall(2.0, 1.0)];
+        let mut p = pass(start, 3, WallMove::Hold);
+        p.run(&mut d, 2, true);
+        // discs 2, 3, 4 are the lower wall's, 5, 6, 7 the upper's
+        assert_eq!([p.walls[0].f_ex, p.walls[1].f_ex], [9.0, 18.0]);
+        assert!(force[2..].iter().all(|f| *f == [0.0; 2]) && torque[2..].iter().all(|&t| t == 0.0));
+        assert_eq!(
+            force[..2],
+            [[0.0, 1.0], [1.0, 1.0]],
+            "the free discs are not touched"
+        );
+        assert_eq!(
+            (p.walls[0].x, p.walls[1].x),
+            (1.0, 2.0),
+            "Hold does not move the walls"
+        );
+    }
+
+    #[test]
+    fn a_wall_at_its_terminal_speed_without_force_moves_uniformly() {
+        // (4.1) with u = u_w and F_ex = 0: du/dt = 0, so each step moves the wall by dt u_w.
+        let speed = WallParams::<f64>::thesis().speed;
+        let dt = 0.125;
+        let motion = WallMove::AdamsBashforth2 {
+            first: true,
+            half_dt: dt / 2.0,
+        };
+        let mut p = pass([wall(0.0, -speed), wall(0.0, speed)], 1, motion);
+        let (mut pos, mut vel) = ([[0.0; 2]; 2], [[0.0; 2]; 2]);
+        let (mut force, mut prev) = ([[0.0; 2]; 2], [[0.0; 2]; 2]);
+        let mut d = Discs {
+            pos: &mut pos,
+            vel: &mut vel,
+            force: &mut force,
+            force_prev: &mut prev,
+            spin: &mut [],
+            torque: &mut [],
+            torque_prev: &mut [],
+        };
+        for step in 1..=4 {
+            p.run(&mut d, 0, false);
+            p.motion = WallMove::AdamsBashforth2 {
+                first: false,
+                half_dt: dt / 2.0,
+            };
+            let t = step as f64 * dt;
+            assert_eq!((p.walls[0].x, p.walls[1].x), (-speed * t, speed * t));
+            assert_eq!((p.walls[0].u, p.walls[1].u), (-speed, speed));
+        }
+        assert_eq!(p.moved, dt * speed);
+        // the discs follow: x = wall.x mod W
+        assert_eq!(pos, [[10.0 - 0.5, -3.0], [0.5, 3.0]]);
+    }
+}
