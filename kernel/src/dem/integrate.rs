@@ -144,8 +144,9 @@ pub(crate) trait Update<R: Real>: Copy {
     }
 
     /// Finishes the free discs 0..free with the totals in the accumulators; returns the
-    /// largest squared displacement.
-    #[inline(always)]
+    /// largest squared displacement. Not inlined: compiled on its own, its loop does not change
+    /// with the code around the caller (the serial pair loop, a strip's job).
+    #[inline(never)]
     fn finish_all<W: Images<R>, M: Model>(&self, d: &mut Discs<'_, R>, free: usize, wrap: &W) -> R {
         let free = free.min(d.pos.len());
         let d = d.cut(free, M::ROTATION);

@@ -56,17 +56,18 @@ impl<R: Real> WallPass<R> {
         let nw = self.per_wall;
         for (w, wall) in self.walls.iter_mut().enumerate() {
             let discs = first + w * nw..first + (w + 1) * nw;
-            wall.f_ex = match d.force.get_mut(discs.clone()) {
-                Some(f) => {
-                    let sum = f.iter().fold(R::ZERO, |s, f| s + f[0]);
-                    f.fill([R::ZERO; 2]);
-                    sum
+            // One pass: the sum in index order from zero, each accumulator cleared after it is read.
+            let mut f_ex = R::ZERO;
+            if let Some(forces) = d.force.get_mut(discs.clone()) {
+                for f in forces {
+                    f_ex += f[0];
+                    *f = [R::ZERO; 2];
                 }
-                None => R::ZERO,
-            };
-            if rotation {
-                if let Some(t) = d.torque.get_mut(discs) {
-                    t.fill(R::ZERO);
+            }
+            wall.f_ex = f_ex;
+            if let (true, Some(torques)) = (rotation, d.torque.get_mut(discs)) {
+                for t in torques {
+                    *t = R::ZERO;
                 }
             }
         }
@@ -140,7 +141,7 @@ pub(crate) fn place<R: Real>(
     for ((w, wall), (pos, vel)) in walls.iter().enumerate().zip(discs) {
         let shift = wall.x - lx * (wall.x / lx).floor();
         let y = if w == 0 { -half } else { half };
-        // A flat loop over the two slices (no index checks), which the compiler vectorises.
+        // A flat loop over the two slices (no index checks).
         for (k, (p, v)) in pos.iter_mut().zip(vel.iter_mut()).enumerate() {
             *p = [wrap(R::from_u32(k as u32) * spacing + shift, lx), y];
             *v = [wall.u, R::ZERO];
