@@ -17,14 +17,21 @@
 //! (len - 1 - k) mod T = w; the caller is thread 0 and so runs the last job) so that a strip of
 //! the kernel's step stays on one core from step to step, with its data in that core's cache;
 //! with jobs claimed first-come the strips changed cores at random and a step took up to twice as
-//! long. The caller runs the last strip, the one with the wall discs, which it also moves between
-//! the phases. Every job is run exactly once, and the results do not depend on which thread ran
-//! it (the kernel's jobs write disjoint data).
+//! long. The caller runs the last strip, the one with the wall discs and the walls' pass. Every
+//! job is run exactly once, and the results do not depend on which thread ran it (the kernel's
+//! jobs write disjoint data).
+//!
+//! Memory order: the round is published with a release store and read with acquire loads, so a
+//! worker that sees it sees the table, the jobs and the cleared `done` written before it; each
+//! worker's `done` increment is a release and the caller's wait an acquire, so the caller sees
+//! every job's writes (and any panic flag) once it has seen all increments. The other accesses
+//! are relaxed (on x86 the stores are then plain moves, not locked exchanges).
 
 use std::cell::Cell;
 use std::marker::PhantomData;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicU64, AtomicUsize, Ordering::SeqCst};
+use std::sync::atomic::Ordering::{Acquire, Relaxed, Release};
+use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicU64, AtomicUsize};
 use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -129,9 +136,9 @@ impl Shared {
         // written before every worker has finished this one (an empty share included: a worker
         // with nothing to do must not read the next round's table as this one's).
         let (table, len, run) = (
-            self.table.load(SeqCst),
-            self.len.load(SeqCst),
-            self.run.load(SeqCst),
+            self.table.load(Relaxed),
+            self.len.load(Relaxed),
+            self.run.load(Relaxed),
         );
         for k in (0..len).rev().skip(w).step_by(self.threads) {
             // SAFETY: `run` was stored from a `RunFn` for this round's table, which stays
@@ -142,7 +149,7 @@ impl Shared {
                 run(table, k)
             }));
             if result.is_err() {
-                self.panicked.store(true, SeqCst);
+                self.panicked.store(true, Relaxed);
             }
         }
     }
@@ -195,10 +202,10 @@ fn worker(s: &Shared, w: usize) {
         let mut since = None;
         let mut spins = 0u32;
         seen = loop {
-            if s.stop.load(SeqCst) {
+            if s.stop.load(Relaxed) {
                 return;
             }
-            let round = s.round.load(SeqCst);
+            let round = s.round.load(Acquire);
             if round != seen {
                 break round;
             }
@@ -213,7 +220,7 @@ fn worker(s: &Shared, w: usize) {
             }
         };
         s.work(w);
-        s.done.fetch_add(1, SeqCst);
+        s.done.fetch_add(1, Release);
     }
 }
 
@@ -229,19 +236,19 @@ impl Executor for Pool {
         // Round 0 means none: skip it when the counter wraps.
         let round = self.round.get().wrapping_add(1).max(1);
         self.round.set(round);
-        s.done.store(0, SeqCst);
-        s.table.store(jobs.as_mut_ptr().cast(), SeqCst);
-        s.len.store(jobs.len(), SeqCst);
-        s.run.store(run_job::<J> as RunFn as usize, SeqCst);
-        s.round.store(round, SeqCst);
+        s.done.store(0, Relaxed);
+        s.table.store(jobs.as_mut_ptr().cast(), Relaxed);
+        s.len.store(jobs.len(), Relaxed);
+        s.run.store(run_job::<J> as RunFn as usize, Relaxed);
+        s.round.store(round, Release);
         for w in &self.workers {
             w.thread().unpark();
         }
         s.work(0);
-        while s.done.load(SeqCst) < self.workers.len() {
+        while s.done.load(Acquire) < self.workers.len() {
             std::hint::spin_loop();
         }
-        if s.panicked.swap(false, SeqCst) {
+        if s.panicked.swap(false, Relaxed) {
             panic!("a job of the parallel step panicked on a worker thread");
         }
     }
@@ -249,7 +256,7 @@ impl Executor for Pool {
 
 impl Drop for Pool {
     fn drop(&mut self) {
-        self.shared.stop.store(true, SeqCst);
+        self.shared.stop.store(true, Relaxed);
         for w in &self.workers {
             w.thread().unpark();
         }
