@@ -285,21 +285,26 @@ mod tests {
         }
     }
 
+    /// `len` fresh counting jobs, run by `pool` in one round.
+    fn one_round(pool: &Pool, len: usize) -> Vec<Count> {
+        let mut jobs: Vec<Count> = (0..len)
+            .map(|k| Count {
+                k,
+                runs: 0,
+                seen: usize::MAX,
+            })
+            .collect();
+        pool.run(&mut jobs);
+        jobs
+    }
+
     #[test]
     fn every_job_runs_exactly_once_in_every_round() {
         for threads in [1, 2, 3, 5] {
             let pool = Pool::new(threads).unwrap();
             for round in 0..2000 {
                 let len = 1 + round % 9;
-                let mut jobs: Vec<Count> = (0..len)
-                    .map(|k| Count {
-                        k,
-                        runs: 0,
-                        seen: usize::MAX,
-                    })
-                    .collect();
-                pool.run(&mut jobs);
-                for (k, j) in jobs.iter().enumerate() {
+                for (k, j) in one_round(&pool, len).iter().enumerate() {
                     assert_eq!((j.runs, j.seen), (1, k), "{threads} threads, round {round}");
                 }
             }
@@ -312,15 +317,7 @@ mod tests {
     fn idle_workers_never_run_the_next_rounds_jobs() {
         let pool = Pool::new(8).unwrap();
         for round in 0..300 {
-            let mut jobs: Vec<Count> = (0..2)
-                .map(|k| Count {
-                    k,
-                    runs: 0,
-                    seen: usize::MAX,
-                })
-                .collect();
-            pool.run(&mut jobs);
-            for (k, j) in jobs.iter().enumerate() {
+            for (k, j) in one_round(&pool, 2).iter().enumerate() {
                 assert_eq!((j.runs, j.seen), (1, k), "round {round}");
             }
         }

@@ -14,9 +14,27 @@
 //! Storage (module [`sim`](super::sim)): the lower wall's discs, then the upper wall's, each
 //! `per_wall` of them evenly spaced in x, after the free discs.
 
-use super::boundary::{wrap, WallParams, WallState};
-use super::integrate::Discs;
+use super::boundary::{wrap, Images, WallParams, WallState};
+use super::integrate::{vv_drift, Discs};
+use super::model::Model;
 use crate::Real;
+
+/// Velocity Verlet's drift of the first `free` discs of `d` ([`vv_drift`], `coefficients` =
+/// (dt, dt/m, dt/I)) and, with `walls`, of the walls, whose discs follow them in `d`; returns
+/// the discs' largest squared displacement. The serial drift and the last strip's drift job.
+pub(crate) fn drift_with_walls<R: Real, W: Images<R>, M: Model>(
+    d: &mut Discs<'_, R>,
+    free: usize,
+    coefficients: (R, R, R),
+    wrap: &W,
+    walls: Option<&mut WallPass<R>>,
+) -> R {
+    let max_d2 = vv_drift::<R, W, M>(d, free, coefficients, wrap);
+    if let (Some(p), Some(pos), Some(vel)) = (walls, d.pos.get_mut(free..), d.vel.get_mut(free..)) {
+        p.drift(coefficients.0, pos, vel);
+    }
+    max_d2
+}
 
 /// How the walls move after the pair loop.
 #[derive(Clone, Copy, Debug)]

@@ -7,9 +7,9 @@ use super::Job;
 use crate::dem::boundary::Images;
 use crate::dem::contact::ContactLaw;
 use crate::dem::forces::{pair_contact, Kinematics, Sweep};
-use crate::dem::integrate::{vv_drift, Discs, Update};
+use crate::dem::integrate::{Discs, Update};
 use crate::dem::model::Model;
-use crate::dem::walls::WallPass;
+use crate::dem::walls::{drift_with_walls, WallPass};
 use crate::Real;
 
 /// Phase 1: a run of crossing pairs, whose entries are `entries` (in list order); `history`
@@ -188,7 +188,7 @@ impl<R: Real, I: Images<R> + Send, M: Model, L: ContactLaw<R>, U: Update<R> + Se
     }
 }
 
-/// Velocity Verlet's drift (`integrate::vv_drift`) of one strip's `free` particles, and in the
+/// Velocity Verlet's drift (`walls::drift_with_walls`) of one strip's `free` particles, and in the
 /// last strip's job the walls' drift (its wall discs follow its particles).
 pub(crate) struct DriftJob<'s, R, W, M> {
     pub discs: Discs<'s, R>,
@@ -203,15 +203,12 @@ pub(crate) struct DriftJob<'s, R, W, M> {
 
 impl<R: Real, W: Images<R> + Send, M: Model> Job for DriftJob<'_, R, W, M> {
     fn run(&mut self) {
-        self.max_d2 =
-            vv_drift::<R, W, M>(&mut self.discs, self.free, self.coefficients, &self.wrap);
-        let d = &mut self.discs;
-        if let (Some(p), Some(pos), Some(vel)) = (
+        self.max_d2 = drift_with_walls::<R, W, M>(
+            &mut self.discs,
+            self.free,
+            self.coefficients,
+            &self.wrap,
             self.walls.as_mut(),
-            d.pos.get_mut(self.free..),
-            d.vel.get_mut(self.free..),
-        ) {
-            p.drift(self.coefficients.0, pos, vel);
-        }
+        );
     }
 }

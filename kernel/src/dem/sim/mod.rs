@@ -23,7 +23,7 @@ use super::contact::ContactForce;
 use super::contact::{ContactLaw, LinearSpringDashpot};
 use super::error::{InitError, SetupError, StepError};
 use super::forces::{pair_contact, sweep, Kinematics, Rows, Sweep};
-use super::integrate::{self, AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
+use super::integrate::{AdamsBashforth2, Discs, StoreForce, Update, VerletCorrect};
 use super::model::Model;
 use super::neighbours::{CellLists, ListRef, Search};
 use super::parallel::build::{build_list, carry_all, BinJob};

@@ -216,13 +216,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Engine<R, M, L> for SerialEngine {
     ) -> R {
         let (n, free) = (sim.n, sim.free);
         let mut d = sim.b.discs.cut(n, M::ROTATION);
-        let max_d2 = integrate::vv_drift::<R, W, M>(&mut d, free, coefficients, &wrap);
-        if let (Some(p), Some(pos), Some(vel)) =
-            (walls.as_mut(), d.pos.get_mut(free..), d.vel.get_mut(free..))
-        {
-            p.drift(coefficients.0, pos, vel);
-        }
-        max_d2
+        walls::drift_with_walls::<R, W, M>(&mut d, free, coefficients, &wrap, walls.as_mut())
     }
 
     fn sweep<U: Update<R> + Send>(
