@@ -114,6 +114,9 @@ pub trait Images<R: Real>: Copy {
     /// A disc moved to (x, y) with x velocity vx, put back into the primary box (x within a
     /// box width of it, y within a box height).
     fn wrap(&self, x: R, y: R, vx: R) -> (R, R, R);
+    /// Whether (x, y) lies in the primary box, where [`wrap`](Self::wrap) changes nothing (false
+    /// for NaN). The integrators store a move and wrap only outside, the rare case.
+    fn inside(&self, x: R, y: R) -> bool;
 }
 
 /// Periodic in x only (the wall scenes). Positions are kept in [0, W), so |dx| < W.
@@ -139,6 +142,11 @@ impl<R: Real> Images<R> for PeriodicX<R> {
     #[inline(always)]
     fn wrap(&self, x: R, y: R, vx: R) -> (R, R, R) {
         (wrap(x, self.lx), y, vx)
+    }
+
+    #[inline(always)]
+    fn inside(&self, x: R, _: R) -> bool {
+        x >= R::ZERO && x < self.lx
     }
 }
 
@@ -191,6 +199,11 @@ impl<R: Real> Images<R> for LeesEdwards<R> {
         }
         (wrap(x, self.lx), y, vx)
     }
+
+    #[inline(always)]
+    fn inside(&self, x: R, y: R) -> bool {
+        y >= -self.half_ly && y < self.half_ly && x >= R::ZERO && x < self.lx
+    }
 }
 
 /// Puts x back into [0, lx) after a move of less than lx.
@@ -209,9 +222,9 @@ pub(crate) fn wrap<R: Real>(x: R, lx: R) -> R {
 mod tests {
     use super::*;
 
-    #[test]
-    fn lees_edwards_image_of_a_pair_across_the_seam() {
-        let le = LeesEdwards {
+    /// A 10 x 8 Lees-Edwards box whose upper image is shifted by 3 and moves at 2.
+    fn seam() -> LeesEdwards<f64> {
+        LeesEdwards {
             lx: 10.0,
             half_lx: 5.0,
             inv_lx: 0.1,
@@ -219,12 +232,50 @@ mod tests {
             half_ly: 4.0,
             offset: 3.0,
             du: 2.0,
-        };
+        }
+    }
+
+    #[test]
+    fn lees_edwards_image_of_a_pair_across_the_seam() {
+        let le = seam();
         // i near the top at x = 1, j near the bottom at x = 9.5: j's upper image sits at
         // x = 12.5 -> 2.5, y + 8.
         let (dx, dy, dvx) = le.image(1.0 - 9.5, 3.9 - (-3.9), 0.0);
         assert!((dy - (-0.2)).abs() < 1e-12);
         assert!((dx - (1.0 - 2.5)).abs() < 1e-12);
         assert_eq!(dvx, -2.0);
+    }
+
+    /// `inside` is exactly where `wrap` is the identity: the integrators skip `wrap` there.
+    #[test]
+    fn inside_is_where_wrap_changes_nothing() {
+        let le = seam();
+        let px = PeriodicX {
+            lx: 10.0,
+            half_lx: 5.0,
+        };
+        let edges = [
+            -10.5, -4.0, -1e-300, -0.0, 0.0, 1e-300, 3.9, 4.0, 9.99, 10.0, 10.5,
+        ];
+        let same = |a: (f64, f64, f64), b: (f64, f64, f64)| {
+            a.0.to_bits() == b.0.to_bits() && a.1.to_bits() == b.1.to_bits() && a.2 == b.2
+        };
+        for x in edges {
+            for y in edges {
+                let v = 0.25;
+                assert_eq!(
+                    le.inside(x, y),
+                    same(le.wrap(x, y, v), (x, y, v)),
+                    "LE ({x}, {y})"
+                );
+                assert_eq!(
+                    px.inside(x, y),
+                    same(px.wrap(x, y, v), (x, y, v)),
+                    "x ({x}, {y})"
+                );
+            }
+        }
+        assert!(!le.inside(f64::NAN, 0.0) && !le.inside(0.0, f64::NAN));
+        assert!(!px.inside(f64::NAN, 0.0));
     }
 }

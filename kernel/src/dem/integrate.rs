@@ -203,9 +203,14 @@ impl<R: Real> Update<R> for AdamsBashforth2<R> {
         let dx = self.half_dt * (vx + vx_new);
         let dy = self.half_dt * (vy + vy_new);
         let [x, y] = *pos;
-        let (x, y, vx) = wrap.wrap(x + dx, y + dy, vx_new);
+        let (x, y) = (x + dx, y + dy);
         *pos = [x, y];
-        *vel = [vx, vy_new];
+        *vel = [vx_new, vy_new];
+        if !wrap.inside(x, y) {
+            let (x, y, vx) = wrap.wrap(x, y, vx_new);
+            *pos = [x, y];
+            vel[0] = vx;
+        }
         dx * dx + dy * dy
     }
 
@@ -276,9 +281,14 @@ pub(crate) fn vv_drift<R: Real, W: Images<R>, M: Model>(
         let dx = dt * vx + half_dt * ax;
         let dy = dt * vy + half_dt * ay;
         let [x, y] = d.pos[i];
-        let (x, y, vx) = wrap.wrap(x + dx, y + dy, vx + ax);
+        let (x, y) = (x + dx, y + dy);
         d.pos[i] = [x, y];
-        d.vel[i] = [vx, vy + ay];
+        d.vel[i] = [vx + ax, vy + ay];
+        if !wrap.inside(x, y) {
+            let (x, y, vx) = wrap.wrap(x, y, vx + ax);
+            d.pos[i] = [x, y];
+            d.vel[i][0] = vx;
+        }
         max_d2 = max_d2.max(dx * dx + dy * dy);
     }
     if M::ROTATION {
