@@ -150,17 +150,37 @@ pub(crate) trait Update<R: Real>: Copy {
     fn finish_all<W: Images<R>, M: Model>(&self, d: &mut Discs<'_, R>, free: usize, wrap: &W) -> R {
         let free = free.min(d.pos.len());
         let d = d.cut(free, M::ROTATION);
-        let mut max_d2 = R::ZERO;
-        for (((pos, vel), acc), f_prev) in d
-            .pos
-            .iter_mut()
-            .zip(d.vel.iter_mut())
-            .zip(d.force.iter_mut())
-            .zip(d.force_prev.iter_mut())
-        {
-            let f = *acc;
-            max_d2 = max_d2.max(self.translate(pos, vel, f, acc, f_prev, wrap));
+        // Two discs at a time, each with a running largest displacement of its own, so that the
+        // two squared displacements are summed and compared side by side.
+        let mut max_d2 = [R::ZERO; 2];
+        let (pos, pos_rest) = d.pos.as_chunks_mut::<2>();
+        let (vel, vel_rest) = d.vel.as_chunks_mut::<2>();
+        let (force, force_rest) = d.force.as_chunks_mut::<2>();
+        let (prev, prev_rest) = d.force_prev.as_chunks_mut::<2>();
+        for (((pos, vel), acc), f_prev) in pos.iter_mut().zip(vel).zip(force).zip(prev) {
+            for k in 0..2 {
+                let f = acc[k];
+                let moved = self.translate(
+                    &mut pos[k],
+                    &mut vel[k],
+                    f,
+                    &mut acc[k],
+                    &mut f_prev[k],
+                    wrap,
+                );
+                max_d2[k] = max_d2[k].max(moved);
+            }
         }
+        let rest = pos_rest
+            .iter_mut()
+            .zip(vel_rest)
+            .zip(force_rest)
+            .zip(prev_rest);
+        for (((pos, vel), acc), f_prev) in rest {
+            let f = *acc;
+            max_d2[0] = max_d2[0].max(self.translate(pos, vel, f, acc, f_prev, wrap));
+        }
+        let max_d2 = max_d2[0].max(max_d2[1]);
         if M::ROTATION {
             for ((spin, acc), t_prev) in d
                 .spin
