@@ -103,7 +103,7 @@ impl<'s, R> Discs<'s, R> {
 pub(crate) trait Update<R: Real>: Copy {
     /// The scheme's move of one free disc with total force `f` and previous force `f_prev`:
     /// updates the velocity and, if the scheme does, the position (wrapping with `wrap`);
-    /// returns the squared displacement.
+    /// returns the displacement (before the wrap).
     fn kick<W: Images<R>>(
         &self,
         pos: &mut [R; 2],
@@ -111,7 +111,7 @@ pub(crate) trait Update<R: Real>: Copy {
         f: [R; 2],
         f_prev: [R; 2],
         wrap: &W,
-    ) -> R;
+    ) -> [R; 2];
 
     /// The scheme's spin update with total torque `t` and previous torque `t_prev`.
     fn spin(&self, spin: &mut R, t: R, t_prev: R);
@@ -128,7 +128,7 @@ pub(crate) trait Update<R: Real>: Copy {
         acc: &mut [R; 2],
         f_prev: &mut [R; 2],
         wrap: &W,
-    ) -> R {
+    ) -> [R; 2] {
         let moved = self.kick(pos, vel, f, *f_prev, wrap);
         *f_prev = f;
         *acc = [R::ZERO; 2];
@@ -150,17 +150,16 @@ pub(crate) trait Update<R: Real>: Copy {
     fn finish_all<W: Images<R>, M: Model>(&self, d: &mut Discs<'_, R>, free: usize, wrap: &W) -> R {
         let free = free.min(d.pos.len());
         let d = d.cut(free, M::ROTATION);
-        // Two discs at a time, each with a running largest displacement of its own, so that the
-        // two squared displacements are summed and compared side by side.
-        let mut max_d2 = [R::ZERO; 2];
+        let mut largest = Largest::NONE;
         let (pos, pos_rest) = d.pos.as_chunks_mut::<2>();
         let (vel, vel_rest) = d.vel.as_chunks_mut::<2>();
         let (force, force_rest) = d.force.as_chunks_mut::<2>();
         let (prev, prev_rest) = d.force_prev.as_chunks_mut::<2>();
         for (((pos, vel), acc), f_prev) in pos.iter_mut().zip(vel).zip(force).zip(prev) {
-            for k in 0..2 {
+            let mut moved = [[R::ZERO; 2]; 2];
+            for (k, d) in moved.iter_mut().enumerate() {
                 let f = acc[k];
-                let moved = self.translate(
+                *d = self.translate(
                     &mut pos[k],
                     &mut vel[k],
                     f,
@@ -168,8 +167,8 @@ pub(crate) trait Update<R: Real>: Copy {
                     &mut f_prev[k],
                     wrap,
                 );
-                max_d2[k] = max_d2[k].max(moved);
             }
+            largest.pair(moved);
         }
         let rest = pos_rest
             .iter_mut()
@@ -178,9 +177,9 @@ pub(crate) trait Update<R: Real>: Copy {
             .zip(prev_rest);
         for (((pos, vel), acc), f_prev) in rest {
             let f = *acc;
-            max_d2[0] = max_d2[0].max(self.translate(pos, vel, f, acc, f_prev, wrap));
+            largest.one(self.translate(pos, vel, f, acc, f_prev, wrap));
         }
-        let max_d2 = max_d2[0].max(max_d2[1]);
+        let max_d2 = largest.get();
         if M::ROTATION {
             for ((spin, acc), t_prev) in d
                 .spin
@@ -193,6 +192,36 @@ pub(crate) trait Update<R: Real>: Copy {
             }
         }
         max_d2
+    }
+}
+
+/// The largest squared displacement of the discs a pass moves, kept two at a time: each disc
+/// of a pair with a running largest of its own, so that the two squared lengths are formed and
+/// compared side by side. The result is the same in any order ([`Real::max`] never takes a NaN).
+#[derive(Clone, Copy)]
+struct Largest<R>([R; 2]);
+
+impl<R: Real> Largest<R> {
+    const NONE: Self = Self([R::ZERO; 2]);
+
+    /// Two discs' displacements.
+    #[inline(always)]
+    fn pair(&mut self, [[ax, ay], [bx, by]]: [[R; 2]; 2]) {
+        let (xx, yy) = ([ax * ax, bx * bx], [ay * ay, by * by]);
+        self.0[0] = self.0[0].max(xx[0] + yy[0]);
+        self.0[1] = self.0[1].max(xx[1] + yy[1]);
+    }
+
+    /// One disc's displacement.
+    #[inline(always)]
+    fn one(&mut self, [dx, dy]: [R; 2]) {
+        self.0[0] = self.0[0].max(dx * dx + dy * dy);
+    }
+
+    /// The largest squared displacement.
+    #[inline(always)]
+    fn get(self) -> R {
+        self.0[0].max(self.0[1])
     }
 }
 
@@ -216,7 +245,7 @@ impl<R: Real> Update<R> for AdamsBashforth2<R> {
         f: [R; 2],
         [px, py]: [R; 2],
         wrap: &W,
-    ) -> R {
+    ) -> [R; 2] {
         let [vx, vy] = *vel;
         let vx_new = vx + self.c_new * f[0] - self.c_old * px;
         let vy_new = vy + self.c_new * f[1] - self.c_old * py;
@@ -231,7 +260,7 @@ impl<R: Real> Update<R> for AdamsBashforth2<R> {
             *pos = [x, y];
             vel[0] = vx;
         }
-        dx * dx + dy * dy
+        [dx, dy]
     }
 
     #[inline(always)]
@@ -256,10 +285,10 @@ impl<R: Real> Update<R> for VerletCorrect<R> {
         f: [R; 2],
         [px, py]: [R; 2],
         _: &W,
-    ) -> R {
+    ) -> [R; 2] {
         let [vx, vy] = *vel;
         *vel = [vx + self.c * (f[0] - px), vy + self.c * (f[1] - py)];
-        R::ZERO
+        [R::ZERO; 2]
     }
 
     #[inline(always)]
@@ -274,8 +303,15 @@ pub(crate) struct StoreForce;
 
 impl<R: Real> Update<R> for StoreForce {
     #[inline(always)]
-    fn kick<W: Images<R>>(&self, _: &mut [R; 2], _: &mut [R; 2], _: [R; 2], _: [R; 2], _: &W) -> R {
-        R::ZERO
+    fn kick<W: Images<R>>(
+        &self,
+        _: &mut [R; 2],
+        _: &mut [R; 2],
+        _: [R; 2],
+        _: [R; 2],
+        _: &W,
+    ) -> [R; 2] {
+        [R::ZERO; 2]
     }
 
     #[inline(always)]
@@ -291,30 +327,41 @@ pub(crate) fn vv_drift<R: Real, W: Images<R>, M: Model>(
     (dt, dt_over_m, dt_over_i): (R, R, R),
     wrap: &W,
 ) -> R {
-    let mut max_d2 = R::ZERO;
     let half_dt = dt * R::HALF;
     let free = free.min(d.pos.len());
     let d = &mut d.cut(free, M::ROTATION);
-    for i in 0..free {
-        let ([vx, vy], [fx, fy]) = (d.vel[i], d.force_prev[i]);
+    let drift = |pos: &mut [R; 2], vel: &mut [R; 2], [fx, fy]: [R; 2]| {
+        let [vx, vy] = *vel;
         let (ax, ay) = (dt_over_m * fx, dt_over_m * fy);
         let dx = dt * vx + half_dt * ax;
         let dy = dt * vy + half_dt * ay;
-        let [x, y] = d.pos[i];
+        let [x, y] = *pos;
         let (x, y) = (x + dx, y + dy);
-        d.pos[i] = [x, y];
-        d.vel[i] = [vx + ax, vy + ay];
+        *pos = [x, y];
+        *vel = [vx + ax, vy + ay];
         if !wrap.inside(x, y) {
             let (x, y, vx) = wrap.wrap(x, y, vx + ax);
-            d.pos[i] = [x, y];
-            d.vel[i][0] = vx;
+            *pos = [x, y];
+            vel[0] = vx;
         }
-        max_d2 = max_d2.max(dx * dx + dy * dy);
+        [dx, dy]
+    };
+    let mut largest = Largest::NONE;
+    let (pos, pos_rest) = d.pos.as_chunks_mut::<2>();
+    let (vel, vel_rest) = d.vel.as_chunks_mut::<2>();
+    let (prev, prev_rest) = d.force_prev.as_chunks_mut::<2>();
+    for ((pos, vel), f_prev) in pos.iter_mut().zip(vel).zip(prev.iter()) {
+        let [p0, p1] = pos;
+        let [v0, v1] = vel;
+        largest.pair([drift(p0, v0, f_prev[0]), drift(p1, v1, f_prev[1])]);
+    }
+    for ((pos, vel), &f_prev) in pos_rest.iter_mut().zip(vel_rest).zip(prev_rest.iter()) {
+        largest.one(drift(pos, vel, f_prev));
     }
     if M::ROTATION {
         for (w, &t) in d.spin.iter_mut().zip(d.torque_prev.iter()) {
             *w += dt_over_i * t;
         }
     }
-    max_d2
+    largest.get()
 }
