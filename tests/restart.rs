@@ -18,9 +18,14 @@ fn scene(integrator: Integrator) -> Scene<f64> {
     s
 }
 
+/// Stopped after an even and after an odd number of steps: each step trades the accumulators'
+/// and the previous forces' places in the buffer, and a released simulation must leave them
+/// where `resume` reads them.
 #[test]
 fn a_resumed_run_is_bit_identical_to_a_straight_one() {
-    for integrator in [Integrator::AdamsBashforth2, Integrator::VelocityVerlet] {
+    let cases =
+        [Integrator::AdamsBashforth2, Integrator::VelocityVerlet].map(|i| [(i, 700), (i, 701)]);
+    for (integrator, stop) in cases.into_iter().flatten() {
         let scene = scene(integrator);
         let straight = {
             let mut st = storage_for::<Frictional>(&scene, 16);
@@ -37,7 +42,7 @@ fn a_resumed_run_is_bit_identical_to_a_straight_one() {
                 Sim::<f64, Frictional>::new(&scene, &st.cap, &mut st.reals, &mut st.indices)
                     .unwrap();
             sim.randomize(&mut Rng::new(11), 2.0).unwrap();
-            sim.run(700).unwrap();
+            sim.run(stop).unwrap();
             *sim.clock()
         };
         // The "checkpoint": copies of the buffers and the clock, into fresh storage.
@@ -46,8 +51,12 @@ fn a_resumed_run_is_bit_identical_to_a_straight_one() {
         let mut sim =
             Sim::<f64, Frictional>::resume(&scene, &st.cap, &mut reals, &mut indices, clock)
                 .unwrap();
-        sim.run(800).unwrap();
-        assert_eq!(state_hash(&sim), straight, "{integrator:?}");
+        sim.run(1500 - stop).unwrap();
+        assert_eq!(
+            state_hash(&sim),
+            straight,
+            "{integrator:?}, stopped at {stop}"
+        );
     }
 }
 
@@ -112,7 +121,7 @@ fn corrupted_checkpoints_are_refused_or_harmless_never_a_panic() {
                 assert!(e.to_string().contains("checkpoint"), "{e}");
                 refused += 1;
             }
-        }
+        };
     }
     // The checks did catch something, and most corruptions (scratch, spare capacity) are
     // harmless.

@@ -165,6 +165,8 @@ impl Live {
         }?;
         view.observe(&sim);
         let clock = *sim.clock();
+        // Released before the buffers move: the release puts them in their saved layout.
+        drop(sim);
         Ok(Self {
             scene,
             cap,

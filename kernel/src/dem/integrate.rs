@@ -24,11 +24,19 @@
 //!
 //! The pair loop (module `forces`) accumulates every disc's total force and
 //! torque; the integrator then finishes all free discs in one pass over the arrays
-//! (`Update::finish_all`: zipped slices, no bounds checks, the rotational arrays in a pass of
-//! their own), storing each force as the "previous" force and zeroing the accumulators for the
-//! next step. The parallel step runs the same pass over each strip's discs. Velocity Verlet also needs its drift
-//! (`vv_drift`) before the pair loop, because the state between steps must be the physical
-//! x(t), v(t).
+//! (`Update::finish_all`: zipped slices, no bounds checks, two discs at a time, the rotational
+//! arrays in a pass of their own). The accumulators keep the totals and the previous forces
+//! are zeroed; the step then trades the two arrays' places (`Discs::trade_forces`, a swap of
+//! two slices), so the totals become the previous forces and the zeroed array the next step's
+//! accumulator, with one store per disc instead of a copy and a clear. The buffers remember
+//! whether the arrays are traded and trade them back when they are released
+//! (`storage::Buffers`), so a saved buffer always has the same layout. The parallel step runs
+//! the same pass over each strip's discs. Velocity Verlet also needs its drift (`vv_drift`)
+//! before the pair loop, because the state between steps must be the physical x(t), v(t).
+//!
+//! Every pass returns each disc's displacement (before the wrap), and the largest squared one is
+//! kept two discs at a time (`Largest`). A moved disc is stored and wrapped only when it has left
+//! the box (`Images::inside`).
 
 use super::boundary::Images;
 use super::model::Model;
@@ -61,6 +69,16 @@ impl<R> Discs<'_, R> {
             torque: &mut self.torque[..nr],
             torque_prev: &mut self.torque_prev[..nr],
         }
+    }
+}
+
+impl<R> Discs<'_, R> {
+    /// Makes the accumulators (just finished: F(t)) the previous forces and the previous forces
+    /// (just zeroed by the finish) the accumulators, and the same for the torques: the
+    /// bookkeeping of every step, without copying.
+    pub fn trade_forces(&mut self) {
+        core::mem::swap(&mut self.force, &mut self.force_prev);
+        core::mem::swap(&mut self.torque, &mut self.torque_prev);
     }
 }
 
@@ -116,36 +134,35 @@ pub(crate) trait Update<R: Real>: Copy {
     /// The scheme's spin update with total torque `t` and previous torque `t_prev`.
     fn spin(&self, spin: &mut R, t: R, t_prev: R);
 
-    /// The translational update of one free disc ([`kick`](Update::kick)), then the
-    /// bookkeeping every scheme shares: `f` stored as the previous force `f_prev`, the
-    /// accumulator `acc` zeroed.
+    /// The translational update of one free disc with the total force `f` of its accumulator
+    /// ([`kick`](Update::kick)), then the bookkeeping every scheme shares: the previous force
+    /// `f_prev` zeroed, to be the next step's accumulator once the arrays trade places
+    /// ([`Discs::trade_forces`]).
     #[inline(always)]
     fn translate<W: Images<R>>(
         &self,
         pos: &mut [R; 2],
         vel: &mut [R; 2],
         f: [R; 2],
-        acc: &mut [R; 2],
         f_prev: &mut [R; 2],
         wrap: &W,
     ) -> [R; 2] {
         let moved = self.kick(pos, vel, f, *f_prev, wrap);
-        *f_prev = f;
-        *acc = [R::ZERO; 2];
+        *f_prev = [R::ZERO; 2];
         moved
     }
 
     /// The rotational update of one free disc with total torque `t` (the same bookkeeping).
     #[inline(always)]
-    fn rotate(&self, spin: &mut R, t: R, acc: &mut R, t_prev: &mut R) {
+    fn rotate(&self, spin: &mut R, t: R, t_prev: &mut R) {
         self.spin(spin, t, *t_prev);
-        *t_prev = t;
-        *acc = R::ZERO;
+        *t_prev = R::ZERO;
     }
 
-    /// Finishes the free discs 0..free with the totals in the accumulators; returns the
-    /// largest squared displacement. Not inlined: compiled on its own, its loop does not change
-    /// with the code around the caller (the serial pair loop, a strip's job).
+    /// Finishes the free discs 0..free with the totals in the accumulators (which keep them:
+    /// they become the previous forces, [`Discs::trade_forces`]); returns the largest squared
+    /// displacement. Not inlined: compiled on its own, its loop does not change with the code
+    /// around the caller (the serial pair loop, a strip's job).
     #[inline(never)]
     fn finish_all<W: Images<R>, M: Model>(&self, d: &mut Discs<'_, R>, free: usize, wrap: &W) -> R {
         let free = free.min(d.pos.len());
@@ -153,20 +170,12 @@ pub(crate) trait Update<R: Real>: Copy {
         let mut largest = Largest::NONE;
         let (pos, pos_rest) = d.pos.as_chunks_mut::<2>();
         let (vel, vel_rest) = d.vel.as_chunks_mut::<2>();
-        let (force, force_rest) = d.force.as_chunks_mut::<2>();
+        let (force, force_rest) = d.force.as_chunks::<2>();
         let (prev, prev_rest) = d.force_prev.as_chunks_mut::<2>();
-        for (((pos, vel), acc), f_prev) in pos.iter_mut().zip(vel).zip(force).zip(prev) {
+        for (((pos, vel), f), f_prev) in pos.iter_mut().zip(vel).zip(force).zip(prev) {
             let mut moved = [[R::ZERO; 2]; 2];
             for (k, d) in moved.iter_mut().enumerate() {
-                let f = acc[k];
-                *d = self.translate(
-                    &mut pos[k],
-                    &mut vel[k],
-                    f,
-                    &mut acc[k],
-                    &mut f_prev[k],
-                    wrap,
-                );
+                *d = self.translate(&mut pos[k], &mut vel[k], f[k], &mut f_prev[k], wrap);
             }
             largest.pair(moved);
         }
@@ -175,20 +184,18 @@ pub(crate) trait Update<R: Real>: Copy {
             .zip(vel_rest)
             .zip(force_rest)
             .zip(prev_rest);
-        for (((pos, vel), acc), f_prev) in rest {
-            let f = *acc;
-            largest.one(self.translate(pos, vel, f, acc, f_prev, wrap));
+        for (((pos, vel), &f), f_prev) in rest {
+            largest.one(self.translate(pos, vel, f, f_prev, wrap));
         }
         let max_d2 = largest.get();
         if M::ROTATION {
-            for ((spin, acc), t_prev) in d
+            for ((spin, &t), t_prev) in d
                 .spin
                 .iter_mut()
-                .zip(d.torque.iter_mut())
+                .zip(d.torque.iter())
                 .zip(d.torque_prev.iter_mut())
             {
-                let t = *acc;
-                self.rotate(spin, t, acc, t_prev);
+                self.rotate(spin, t, t_prev);
             }
         }
         max_d2

@@ -228,6 +228,30 @@ pub struct Buffers<'a, R> {
     pub(crate) partner: [&'a mut [u32]; 2],
     /// The row (first disc) of each entry of the current list.
     pub(crate) owner: &'a mut [u32],
+    /// Whether the force and previous-force arrays (and the torque arrays) have traded their
+    /// places in the caller's buffer ([`Discs::trade_forces`]); traded back when the buffers
+    /// are released, so that a saved buffer always has the layout [`carve`](Self::carve) reads.
+    pub(crate) traded: bool,
+}
+
+impl<R> Buffers<'_, R> {
+    /// Trades the accumulators and the previous forces ([`Discs::trade_forces`]) after a step.
+    pub(crate) fn trade_forces(&mut self) {
+        self.discs.trade_forces();
+        self.traded = !self.traded;
+    }
+}
+
+impl<R> Drop for Buffers<'_, R> {
+    /// Puts each array's contents back where [`Buffers::carve`] finds it (an O(N) copy once per
+    /// simulation), so that a host can save the buffers and resume from them.
+    fn drop(&mut self) {
+        if self.traded {
+            let d = &mut self.discs;
+            d.force.swap_with_slice(d.force_prev);
+            d.torque.swap_with_slice(d.torque_prev);
+        }
+    }
 }
 
 fn take<'a, T>(rest: &mut &'a mut [T], n: usize) -> &'a mut [T] {
@@ -288,6 +312,7 @@ impl<'a, R: Real> Buffers<'a, R> {
             row_start: [take(i, n + 1), take(i, n + 1)],
             partner: [take(i, cap.pairs()), take(i, cap.pairs())],
             owner: take(i, cap.pairs()),
+            traded: false,
         })
     }
 }

@@ -114,6 +114,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         let offset = self.next_seam_offset();
         let walls = WallMove::AdamsBashforth2 { first, half_dt };
         let out = engine.sweep(self, scheme, offset, walls);
+        self.b.trade_forces();
         self.clock.forces_valid = true;
         self.finish_step(out.max_d2.sqrt().max(out.walls_moved));
         Ok(StepReport {
@@ -130,6 +131,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
             rebuilt |= engine.ensure_list(self)?;
             let offset = self.clock.seam_offset;
             engine.sweep(self, StoreForce, offset, WallMove::Hold);
+            self.b.trade_forces();
             self.clock.forces_valid = true;
         }
         let (dt, m, inertia) = (self.scene.dt, self.scene.mass, self.scene.inertia);
@@ -158,6 +160,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         let offset = self.clock.seam_offset;
         let walls = WallMove::VerletCorrect { a_old, dt };
         let out = engine.sweep(self, scheme, offset, walls);
+        self.b.trade_forces();
         Ok(StepReport {
             contacts: out.touching,
             rebuilt,
