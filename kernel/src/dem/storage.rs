@@ -5,6 +5,11 @@
 //! [`Capacity::storage`] (a 5,000-disc shear cell, say) and allocates them; an embedded caller
 //! uses two static arrays (a 64-disc scene). Models without rotation get zero-length spin,
 //! torque and history arrays.
+//!
+//! A running simulation may hold its force and previous-force arrays (and its torque arrays) in
+//! each other's places; dropping the [`Sim`](super::Sim) puts them back. A host that saves the
+//! buffers (a checkpoint for [`Sim::resume`](super::Sim::resume)) does so after the `Sim` that
+//! borrowed them is dropped, which the borrow checker enforces.
 
 use super::integrate::Discs;
 use super::model::Model;
