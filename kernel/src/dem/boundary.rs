@@ -182,7 +182,13 @@ impl<R: Real> Images<R> for LeesEdwards<R> {
             dx += self.offset;
             dvx += self.du;
         }
-        dx -= self.lx * (dx * self.inv_lx + R::HALF).floor();
+        // The nearest x image: dx - W floor(dx / W + 1/2). Most pairs are within half a box
+        // width, where the floor is 0 and dx stays as it is (bit for bit: dx - 0 = dx), so the
+        // floor (a libm call) is taken only outside [0, 1).
+        let t = dx * self.inv_lx + R::HALF;
+        if !(t >= R::ZERO && t < R::ONE) {
+            dx -= self.lx * t.floor();
+        }
         (dx, dy, dvx)
     }
 
@@ -244,6 +250,28 @@ mod tests {
         assert!((dy - (-0.2)).abs() < 1e-12);
         assert!((dx - (1.0 - 2.5)).abs() < 1e-12);
         assert_eq!(dvx, -2.0);
+    }
+
+    /// The shortcut inside half a box width gives the floor formula's bits everywhere.
+    #[test]
+    fn lees_edwards_x_image_is_the_floor_formula_bit_for_bit() {
+        let le = seam();
+        let check = |dx: f64| {
+            let (got, _, _) = le.image(dx, 0.0, 0.0);
+            let want = dx - le.lx * (dx * le.inv_lx + 0.5).floor();
+            assert_eq!(got.to_bits(), want.to_bits(), "dx = {dx:e}");
+        };
+        for dx in [
+            -0.0, 0.0, 1e-300, -1e-300, 5.0, -5.0, 10.0, -10.0, 15.0, -15.0,
+        ] {
+            check(dx);
+        }
+        for k in -4000..=4000 {
+            let dx = f64::from(k) * 0.00625;
+            for dx in [dx, dx.next_up(), dx.next_down()] {
+                check(dx);
+            }
+        }
     }
 
     /// `inside` is exactly where `wrap` is the identity: the integrators skip `wrap` there.
