@@ -20,8 +20,8 @@ use super::*;
 
 impl<'a, R: Real, M: Model, L: ContactLaw<R>> Sim<'a, R, M, L> {
     /// Continues a simulation from a checkpoint: `reals` and `indices` hold the buffers of a
-    /// `Sim` of the same scene, capacity and model (saved between steps) and `clock` its
-    /// [`Clock`]. The run then continues bit-identically: the buffers hold every disc, the
+    /// `Sim` of the same scene, capacity and model (saved between steps, after that `Sim` was
+    /// dropped: module [`storage`](crate::dem::storage)) and `clock` its [`Clock`]. The run then continues bit-identically: the buffers hold every disc, the
     /// neighbour lists with their tangential histories and the previous forces the integrator
     /// needs.
     pub fn resume(
