@@ -70,9 +70,7 @@ impl<R> Discs<'_, R> {
             torque_prev: &mut self.torque_prev[..nr],
         }
     }
-}
 
-impl<R> Discs<'_, R> {
     /// Makes the accumulators (just finished: F(t)) the previous forces and the previous forces
     /// (just zeroed by the finish) the accumulators, and the same for the torques: the
     /// bookkeeping of every step, without copying.
