@@ -230,6 +230,25 @@ impl<R: Real> Largest<R> {
     }
 }
 
+/// Stores a disc's new position `p` and velocity `v`, stored as they are and wrapped back into
+/// the box (`wrap`) only when `p` has left it, the rare case.
+#[inline(always)]
+fn store_move<R: Real, W: Images<R>>(
+    pos: &mut [R; 2],
+    vel: &mut [R; 2],
+    p: [R; 2],
+    v: [R; 2],
+    wrap: &W,
+) {
+    *pos = p;
+    *vel = v;
+    if !wrap.inside(p[0], p[1]) {
+        let (x, y, vx) = wrap.wrap(p[0], p[1], v[0]);
+        *pos = [x, y];
+        vel[0] = vx;
+    }
+}
+
 /// One Adams-Bashforth-2 step. `c_new = 3 dt/(2m)`, `c_old = dt/(2m)` (Euler on the first step:
 /// `c_new = dt/m`, `c_old = 0`); `ci_*` the same with I.
 #[derive(Clone, Copy, Debug)]
@@ -257,14 +276,7 @@ impl<R: Real> Update<R> for AdamsBashforth2<R> {
         let dx = self.half_dt * (vx + vx_new);
         let dy = self.half_dt * (vy + vy_new);
         let [x, y] = *pos;
-        let (x, y) = (x + dx, y + dy);
-        *pos = [x, y];
-        *vel = [vx_new, vy_new];
-        if !wrap.inside(x, y) {
-            let (x, y, vx) = wrap.wrap(x, y, vx_new);
-            *pos = [x, y];
-            vel[0] = vx;
-        }
+        store_move(pos, vel, [x + dx, y + dy], [vx_new, vy_new], wrap);
         [dx, dy]
     }
 
@@ -341,14 +353,7 @@ pub(crate) fn vv_drift<R: Real, W: Images<R>, M: Model>(
         let dx = dt * vx + half_dt * ax;
         let dy = dt * vy + half_dt * ay;
         let [x, y] = *pos;
-        let (x, y) = (x + dx, y + dy);
-        *pos = [x, y];
-        *vel = [vx + ax, vy + ay];
-        if !wrap.inside(x, y) {
-            let (x, y, vx) = wrap.wrap(x, y, vx + ax);
-            *pos = [x, y];
-            vel[0] = vx;
-        }
+        store_move(pos, vel, [x + dx, y + dy], [vx + ax, vy + ay], wrap);
         [dx, dy]
     };
     let mut largest = Largest::NONE;

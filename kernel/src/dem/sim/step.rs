@@ -113,8 +113,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         };
         let offset = self.next_seam_offset();
         let walls = WallMove::AdamsBashforth2 { first, half_dt };
-        let out = engine.sweep(self, scheme, offset, walls);
-        self.b.trade_forces();
+        let out = self.forces(engine, scheme, offset, walls);
         self.clock.forces_valid = true;
         self.finish_step(out.max_d2.sqrt().max(out.walls_moved));
         Ok(StepReport {
@@ -130,8 +129,7 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         if !self.clock.forces_valid {
             rebuilt |= engine.ensure_list(self)?;
             let offset = self.clock.seam_offset;
-            engine.sweep(self, StoreForce, offset, WallMove::Hold);
-            self.b.trade_forces();
+            self.forces(engine, StoreForce, offset, WallMove::Hold);
             self.clock.forces_valid = true;
         }
         let (dt, m, inertia) = (self.scene.dt, self.scene.mass, self.scene.inertia);
@@ -159,12 +157,26 @@ impl<R: Real, M: Model, L: ContactLaw<R>> Sim<'_, R, M, L> {
         };
         let offset = self.clock.seam_offset;
         let walls = WallMove::VerletCorrect { a_old, dt };
-        let out = engine.sweep(self, scheme, offset, walls);
-        self.b.trade_forces();
+        let out = self.forces(engine, scheme, offset, walls);
         Ok(StepReport {
             contacts: out.touching,
             rebuilt,
         })
+    }
+
+    /// The pair loop and the integrator's pass with `update` (by `engine`), then the step's
+    /// bookkeeping of the force arrays: the totals become the previous forces
+    /// ([`Discs::trade_forces`](crate::dem::integrate::Discs::trade_forces)).
+    fn forces<G: Engine<R, M, L>, U: Update<R> + Send>(
+        &mut self,
+        engine: &mut G,
+        update: U,
+        wrap_offset: R,
+        walls: WallMove<R>,
+    ) -> Sweep<R> {
+        let out = engine.sweep(self, update, wrap_offset, walls);
+        self.b.trade_forces();
+        out
     }
 
     /// The end of every step's drift (the walls placed before it): the seam advanced, the skin
